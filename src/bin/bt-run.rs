@@ -1,0 +1,2 @@
+//! `bt-run`: runs a haul mission tree.
+fn main() {}
