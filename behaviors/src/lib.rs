@@ -7,4 +7,7 @@
 
 pub mod control;
 pub mod model;
+pub mod object_model;
 pub mod robot_io;
+pub mod spo;
+pub mod strategy;

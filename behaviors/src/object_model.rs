@@ -1,0 +1,1 @@
+//! What the robot knows of an object: its kinematic parameters only (being written).

@@ -1,0 +1,1 @@
+//! Strategy proving operations (being written).
