@@ -1,1 +1,18 @@
 //! haul: the runner that wires a behaviour tree, the behaviour registry and the simulation.
+//!
+//! - [`world`]: the [`World`] / [`WorldHook`] seam a simulator plugs into (none yet:
+//!   [`NoWorld`] runs built-in-only trees with sim time advancing by the tick period).
+//! - [`runner`]: the tick / trace / advance loop and the run summary.
+//! - [`cli`]: the `bt-run` command line.
+//! - [`sim_robot`]: the adapter that puts the simulator behind the robot interface the
+//!   controllers use (the only place that sees both `haul-sim` and `haul-behaviors`).
+
+#![warn(missing_docs)]
+
+pub mod cli;
+pub mod runner;
+pub mod sim_robot;
+pub mod world;
+
+pub use runner::{Outcome, RunOptions, run};
+pub use world::{ClockOnly, NoWorld, World, WorldHook};

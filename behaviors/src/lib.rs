@@ -6,8 +6,10 @@
 //! crate graph enforces it, since this crate does not depend on `haul-sim`.
 
 pub mod control;
+pub mod leaves;
 pub mod model;
 pub mod object_model;
+pub mod registry;
 pub mod robot_io;
 pub mod spo;
 pub mod strategy;

@@ -22,8 +22,11 @@
 //!   Readings are compensated for the mass of the links distal to the sensor (the hand below the
 //!   wrist sensor), as hrpsys-base's force-offset removal does: a free hand reads zero.
 //! * **Force targets** (`f_trg` of eqs. (27)-(29)) use the same sign as the readings: the force
-//!   the object exerts on the hand. The force the hand exerts on the object is its negative; that
-//!   is the sign eq. (28) is written in, so the ZMP service negates (see `control::zmp_modification`).
+//!   the object exerts on the hand. The force the hand exerts on the object is its negative.
+//!   Eq. (28) holds letter for letter with this sign (derived in `control::zmp_modification`):
+//!   no service negates.
+//! * **Gravity** is `control::zmp_modification::GRAVITY_M_S2` (9.80665 m/s^2) for every
+//!   controller service.
 //! * **IMU** orientation is the chest IMU frame in the world frame; the gyro reads the angular
 //!   velocity in the IMU frame (rad/s); the accelerometer reads specific force in the IMU frame
 //!   (m/s^2, +9.81 on z when upright and still).
@@ -164,6 +167,20 @@ pub trait Robot {
     fn joint_names(&self) -> Vec<String>;
     /// Reads every sensor at the current time.
     fn read(&mut self) -> SensorFrame;
-    /// Sends joint targets and gripper requests, then advances time by `dt_s` seconds.
-    fn command_and_step(&mut self, cmd: &JointCommand, dt_s: f64);
+    /// The robot's control period, s: how far [`Robot::command_and_step`] advances time.
+    fn control_period_s(&self) -> f64;
+    /// Sends joint targets and gripper requests, then advances time by one control period.
+    fn command_and_step(&mut self, cmd: &JointCommand) -> Result<(), RobotError>;
 }
+
+/// A robot refused a command or could not advance (a sim error, a bridge that went down).
+#[derive(Clone, Debug, PartialEq)]
+pub struct RobotError(pub String);
+
+impl std::fmt::Display for RobotError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "robot: {}", self.0)
+    }
+}
+
+impl std::error::Error for RobotError {}

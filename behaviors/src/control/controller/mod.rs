@@ -1,0 +1,467 @@
+//! The control loop: every service, every control period, from one [`crate::robot_io::SensorFrame`] to one
+//! [`crate::robot_io::JointCommand`] (issue 3, service 9; paper Fig. 13).
+//!
+//! One period, in order:
+//! 1. base pose from the IMU and the encoders, feet assumed flat where they stand
+//!    ([`BaseEstimator`]); measured hand poses, hand wrenches (world frame, at the grasp frames)
+//!    and the measured ZMP;
+//! 2. the target-force estimator, eq. (29), where it is running;
+//! 3. each hand's reference `ξ_ref(t)` and, where impedance is on, eq. (27) on the force error;
+//! 4. ZMP modification, eq. (28): the ZMP reference for preview control that keeps the full ZMP
+//!    at the support centre under the target hand wrenches;
+//! 5. preview control of the CoM (cart-table model) on that reference;
+//! 6. one whole-body IK step: hands, feet fixed, CoM, chest upright; its joint angles are the
+//!    command.
+//!
+//! Leaves talk to it only through requests ([`Controller::move_hand`],
+//! [`Controller::set_target_force`], ...) and read [`ControllerState`]. Nothing here knows an
+//! object's mass, centre of mass or friction.
+
+use std::sync::Arc;
+
+use nalgebra::{Isometry3, Vector2, Vector3};
+
+use crate::control::force_estimator::{ForceEstimator, ForceEstimatorParams};
+use crate::control::impedance::{HandImpedance, ImpedanceParams};
+use crate::control::motion_error::{MotionErrorDetector, MotionErrorParams, MotionEvent};
+use crate::control::pose_reference::{PoseReference, min_jerk};
+use crate::control::preview_control::{PreviewController, PreviewParams};
+use crate::control::whole_body_ik::{HandTarget, IkConfig, IkTargets, WholeBodyIk};
+use crate::control::zmp_modification::ZmpModifier;
+use crate::model::{BaseEstimator, FrameId, KinematicState, RobotModel};
+use crate::robot_io::{ForceSensor, GRASP_FRAMES, GripRequest, Side, Wrench};
+
+pub use error::ControlError;
+
+/// IK step used to decide whether a requested pose is reachable, s.
+const REACH_CHECK_DT_S: f64 = 0.02;
+/// IK iterations of that decision.
+const REACH_CHECK_ITERATIONS: usize = 1000;
+
+/// Settings of the whole loop. `Default` gives hrpsys-base-like values at a 1 ms period.
+#[derive(Clone, Debug)]
+pub struct ControllerConfig {
+    /// Control period, s.
+    pub dt_s: f64,
+    /// Hand impedance, eq. (27) (its `dt_s` is overwritten with the loop's).
+    pub impedance: ImpedanceParams,
+    /// Target-force estimator, eq. (29).
+    pub estimator: ForceEstimatorParams,
+    /// Preview control (its `dt_s` is overwritten with the loop's).
+    pub preview: PreviewParams,
+    /// Whether eq. (28) shifts the CoM under hand forces. Off only to show why it matters.
+    pub zmp_modification: bool,
+    /// Whole-body IK frames and settings.
+    pub ik: IkConfig,
+    /// Motion-error and hand-separation thresholds.
+    pub motion_error: MotionErrorParams,
+    /// Horizontal offset of the ZMP reference from the midpoint of the soles, m.
+    pub zmp_offset_m: Vector2<f64>,
+}
+
+impl Default for ControllerConfig {
+    fn default() -> Self {
+        ControllerConfig {
+            dt_s: 0.001,
+            impedance: ImpedanceParams::default(),
+            estimator: ForceEstimatorParams::default(),
+            preview: PreviewParams::default(),
+            zmp_modification: true,
+            ik: IkConfig::hrp2(),
+            motion_error: MotionErrorParams::default(),
+            zmp_offset_m: Vector2::zeros(),
+        }
+    }
+}
+
+/// What the leaves can read after each period. Vectors are in the world frame; wrenches follow
+/// [`crate::robot_io`]'s sign (the object's wrench on the hand), torques about the grasp frame.
+#[derive(Clone, Debug, Default)]
+pub struct ControllerState {
+    /// Sim time of the last update, s.
+    pub time_s: f64,
+    /// Estimated base (waist) pose.
+    pub base: Isometry3<f64>,
+    /// Measured grasp-frame poses, `[left, right]`.
+    pub hand_pose: [Isometry3<f64>; 2],
+    /// Commanded grasp-frame poses after impedance, `[left, right]`.
+    pub hand_command: [Isometry3<f64>; 2],
+    /// Measured hand wrenches, `[left, right]`.
+    pub hand_wrench: [Wrench; 2],
+    /// Target hand wrenches `f_trg`, `[left, right]`.
+    pub target_wrench: [Wrench; 2],
+    /// Measured ZMP from the sole sensors, m (`None` when the feet carry no load).
+    pub zmp_m: Option<Vector2<f64>>,
+    /// The ZMP reference (support centre), m.
+    pub zmp_ref_m: Vector2<f64>,
+    /// The CoM target from preview control, m.
+    pub com_target_m: Vector2<f64>,
+    /// Estimated CoM (model, measured configuration), m.
+    pub com_m: Vector3<f64>,
+    /// Gripper holding flags, `[left, right]`.
+    pub holding: [bool; 2],
+    /// Largest hand error of the last IK step, (m, rad).
+    pub ik_hand_error: (f64, f64),
+    /// Motion and separation events since the start, in order.
+    pub events: Vec<MotionEvent>,
+}
+
+/// Everything that exists once the first frame has been read.
+struct Running {
+    base_estimator: BaseEstimator,
+    measured: KinematicState,
+    ik: WholeBodyIk,
+    preview: PreviewController,
+    feet: [Isometry3<f64>; 2],
+    zmp_ref_m: Vector2<f64>,
+}
+
+/// The control loop. Build it once from the robot model, then call [`Controller::update`] every
+/// period with the latest sensor frame.
+pub struct Controller {
+    config: ControllerConfig,
+    model: Arc<RobotModel>,
+    zmp: ZmpModifier,
+    frames: Frames,
+    running: Option<Running>,
+    hands: [PoseReference; 2],
+    impedance: [Option<HandImpedance>; 2],
+    estimator: [Option<(ForceEstimator, Vector3<f64>)>; 2],
+    detector: Option<(MotionErrorDetector, PoseReference)>,
+    grip: [GripRequest; 2],
+    force_ramp: [Option<ForceRamp>; 2],
+    state: ControllerState,
+    zmp_window: Vec<Vector2<f64>>,
+}
+
+/// A linear ramp of a hand's target wrench.
+#[derive(Clone, Copy, Debug)]
+struct ForceRamp {
+    from: Wrench,
+    to: Wrench,
+    start_s: f64,
+    duration_s: f64,
+}
+
+impl ForceRamp {
+    /// Minimum-jerk fraction of the ramp done at `time_s`, in [0, 1].
+    fn fraction(&self, time_s: f64) -> f64 {
+        min_jerk((time_s - self.start_s) / self.duration_s)
+    }
+
+    /// The wrench at `time_s`, and whether the ramp is over.
+    fn at(&self, time_s: f64) -> (Wrench, bool) {
+        let a = self.fraction(time_s);
+        let w = Wrench {
+            force: self.from.force.lerp(&self.to.force, a),
+            torque: self.from.torque.lerp(&self.to.torque, a),
+        };
+        (w, time_s >= self.start_s + self.duration_s)
+    }
+}
+
+/// Frame ids resolved once.
+struct Frames {
+    grasp: [FrameId; 2],
+    wrist_ft: [FrameId; 2],
+    sole_ft: [FrameId; 2],
+}
+
+impl Controller {
+    /// A controller for `model` with `config`.
+    pub fn new(model: Arc<RobotModel>, mut config: ControllerConfig) -> Result<Self, ControlError> {
+        if !(config.dt_s > 0.0 && config.dt_s <= 0.01) {
+            return Err(ControlError::BadConfig(format!(
+                "control period {} s: expected 0 < dt <= 0.01",
+                config.dt_s
+            )));
+        }
+        config.impedance.dt_s = config.dt_s;
+        config.preview.dt_s = config.dt_s;
+        let id = |name: &str| model.frame_id(name).map_err(ControlError::Model);
+        let frames = Frames {
+            grasp: [id(GRASP_FRAMES[0])?, id(GRASP_FRAMES[1])?],
+            wrist_ft: [
+                id(ForceSensor::Wrist(Side::Left).frame())?,
+                id(ForceSensor::Wrist(Side::Right).frame())?,
+            ],
+            sole_ft: [
+                id(ForceSensor::Ankle(Side::Left).frame())?,
+                id(ForceSensor::Ankle(Side::Right).frame())?,
+            ],
+        };
+        let zmp = ZmpModifier::new(model.total_mass_kg())
+            .map_err(|e| ControlError::BadConfig(format!("{e:?}")))?;
+        Ok(Controller {
+            config,
+            zmp,
+            frames,
+            running: None,
+            hands: [PoseReference::Free, PoseReference::Free],
+            impedance: [None, None],
+            estimator: [None, None],
+            detector: None,
+            grip: [GripRequest::Keep; 2],
+            force_ramp: [None, None],
+            state: ControllerState::default(),
+            zmp_window: Vec::new(),
+            model,
+        })
+    }
+
+    /// The robot model in use.
+    pub fn model(&self) -> &Arc<RobotModel> {
+        &self.model
+    }
+
+    /// The settings in use.
+    pub fn config(&self) -> &ControllerConfig {
+        &self.config
+    }
+
+    /// The state after the last period.
+    pub fn state(&self) -> &ControllerState {
+        &self.state
+    }
+
+    /// Turns eq. (28)'s ZMP modification on or off.
+    pub fn set_zmp_modification(&mut self, on: bool) {
+        self.config.zmp_modification = on;
+    }
+
+    /// Moves a hand's reference to `pose` (world) in `duration_s` with a minimum-jerk profile,
+    /// starting from its current command. Refused if the IK cannot reach `pose` with the other
+    /// hand where its own reference ends.
+    pub fn move_hand(
+        &mut self,
+        side: Side,
+        pose: Isometry3<f64>,
+        duration_s: f64,
+    ) -> Result<(), ControlError> {
+        let mut goals = [None, None];
+        goals[side.index()] = Some(pose);
+        self.move_hands(goals, duration_s)
+    }
+
+    /// Moves both hands at once (`[left, right]`; `None` keeps that hand's reference). The goals
+    /// are checked together, since one hand's reach can depend on where the torso goes for the
+    /// other.
+    pub fn move_hands(
+        &mut self,
+        goals: [Option<Isometry3<f64>>; 2],
+        duration_s: f64,
+    ) -> Result<(), ControlError> {
+        if !(duration_s > 0.0 && duration_s.is_finite()) {
+            return Err(ControlError::BadRequest(format!(
+                "move duration {duration_s} s"
+            )));
+        }
+        self.check_reach(goals)?;
+        for (i, goal) in goals.into_iter().enumerate() {
+            if let Some(to) = goal {
+                self.hands[i] = PoseReference::Move {
+                    from: self.state.hand_command[i],
+                    to,
+                    start_s: self.state.time_s,
+                    duration_s,
+                };
+            }
+        }
+        Ok(())
+    }
+
+    /// Makes a hand follow sampled poses `(sim time s, pose)`. Every sample must be reachable.
+    pub fn follow_hand_trajectory(
+        &mut self,
+        side: Side,
+        samples: Vec<(f64, Isometry3<f64>)>,
+    ) -> Result<(), ControlError> {
+        if samples
+            .windows(2)
+            .any(|w| w[1].0.partial_cmp(&w[0].0) != Some(std::cmp::Ordering::Greater))
+        {
+            return Err(ControlError::BadRequest(
+                "trajectory times must increase".into(),
+            ));
+        }
+        for (_, p) in &samples {
+            let mut goals = [None, None];
+            goals[side.index()] = Some(*p);
+            self.check_reach(goals)?;
+        }
+        self.hands[side.index()] = PoseReference::Samples(samples);
+        Ok(())
+    }
+
+    /// Holds every hand where it is commanded now.
+    pub fn hold(&mut self) {
+        for s in Side::BOTH {
+            if !matches!(self.hands[s.index()], PoseReference::Free) {
+                self.hands[s.index()] = PoseReference::Hold(self.state.hand_command[s.index()]);
+            }
+        }
+    }
+
+    /// Lets a hand go free (no IK target; it rides along with the body).
+    pub fn free_hand(&mut self, side: Side) {
+        self.hands[side.index()] = PoseReference::Free;
+    }
+
+    /// Whether a hand's reference has reached its end (true for held or free hands).
+    pub fn hand_settled(&self, side: Side) -> bool {
+        self.hands[side.index()]
+            .end_s()
+            .is_none_or(|end| self.state.time_s >= end)
+    }
+
+    /// Sets a hand's target wrench `f_trg` (world frame; the object's wrench on the hand),
+    /// reached along a minimum-jerk ramp over `ramp_s` seconds (0: at once) that starts one
+    /// preview window (1.6 s by default) after the request.
+    ///
+    /// Eq. (28) moves the CoM target with `f_trg`, and the cart-table ZMP answers a CoM
+    /// acceleration `a` by moving `z_c a / g` the other way. The ramp is planned, so preview
+    /// control is given its future (see `update`), and the minimum-jerk profile bounds the CoM
+    /// acceleration at `5.77 D / T^2` for a CoM shift `D`: 0.17 m/s^2 (a 1.4 cm ZMP excursion)
+    /// for the 0.116 m of a 60 N push at 1.1 m over 2 s. A 1 s linear ramp of the same push,
+    /// measured, drove the ZMP to the heel for 0.1 s.
+    pub fn set_target_force(
+        &mut self,
+        side: Side,
+        target: Wrench,
+        ramp_s: f64,
+    ) -> Result<(), ControlError> {
+        if !target
+            .force
+            .iter()
+            .chain(target.torque.iter())
+            .all(|v| v.is_finite())
+        {
+            return Err(ControlError::BadRequest(
+                "target force is not finite".into(),
+            ));
+        }
+        if !(ramp_s >= 0.0 && ramp_s.is_finite()) {
+            return Err(ControlError::BadRequest(format!("force ramp {ramp_s} s")));
+        }
+        let i = side.index();
+        if ramp_s == 0.0 {
+            self.state.target_wrench[i] = target;
+            self.force_ramp[i] = None;
+            if let Some((est, _)) = &mut self.estimator[i] {
+                est.set_target_n(target.force)
+                    .map_err(|e| ControlError::BadRequest(format!("{e:?}")))?;
+            }
+        } else {
+            // The ramp starts one preview window from now, so that preview control sees the
+            // whole plan before it begins (a plan that appears already under way asks the
+            // cart-table for a CoM acceleration burst: measured, 4 m/s^2 and the ZMP on the heel).
+            self.force_ramp[i] = Some(ForceRamp {
+                from: self.state.target_wrench[i],
+                to: target,
+                start_s: self.state.time_s + self.config.preview.window_s,
+                duration_s: ramp_s,
+            });
+        }
+        Ok(())
+    }
+
+    /// Whether a hand's target force has reached the value last set.
+    pub fn force_settled(&self, side: Side) -> bool {
+        self.force_ramp[side.index()].is_none()
+    }
+
+    /// Starts or stops eq. (27) on a hand. Starting resets its offset to zero.
+    pub fn set_impedance(&mut self, side: Side, on: bool) -> Result<(), ControlError> {
+        self.impedance[side.index()] = if on {
+            Some(
+                HandImpedance::new(self.config.impedance)
+                    .map_err(|e| ControlError::BadConfig(format!("{e:?}")))?,
+            )
+        } else {
+            None
+        };
+        Ok(())
+    }
+
+    /// Starts eq. (29) on a hand along the operational direction `direction` (world), from the
+    /// hand's current target force; `None` stops it (the target stays where it got to).
+    pub fn set_estimator(
+        &mut self,
+        side: Side,
+        direction: Option<Vector3<f64>>,
+    ) -> Result<(), ControlError> {
+        let i = side.index();
+        self.estimator[i] = match direction {
+            None => None,
+            Some(r) => {
+                let est =
+                    ForceEstimator::new(self.config.estimator, self.state.target_wrench[i].force)
+                        .map_err(|e| ControlError::BadConfig(format!("{e:?}")))?;
+                Some((est, r))
+            }
+        };
+        Ok(())
+    }
+
+    /// Asks a gripper to close (grasp) or open (release) in the next command.
+    pub fn grip(&mut self, side: Side, request: GripRequest) {
+        self.grip[side.index()] = request;
+    }
+
+    /// Starts the motion-error detector: the object is expected to follow `target` (a reference
+    /// whose poses are the object's displacement since now, applied to the hands' start poses).
+    pub fn watch_motion(&mut self, target: PoseReference) -> Result<(), ControlError> {
+        let det = MotionErrorDetector::new(
+            self.config.motion_error,
+            self.state.time_s,
+            &self.state.hand_pose,
+            self.state.holding,
+        )
+        .map_err(|e| ControlError::BadConfig(format!("{e:?}")))?;
+        self.detector = Some((det, target));
+        Ok(())
+    }
+
+    /// Stops the motion-error detector.
+    pub fn stop_watching(&mut self) {
+        self.detector = None;
+    }
+
+    /// Refuses hand goals the whole-body IK cannot reach from the current solution; a hand
+    /// without a goal is placed where its reference ends.
+    fn check_reach(&self, goals: [Option<Isometry3<f64>>; 2]) -> Result<(), ControlError> {
+        let Some(run) = &self.running else {
+            return Err(ControlError::NotStarted);
+        };
+        let mut targets = self.ik_targets(run);
+        for (i, goal) in goals.iter().enumerate() {
+            let end = self.hands[i].end_s().unwrap_or(self.state.time_s);
+            targets.hands[i] = goal.or_else(|| self.hands[i].at(end)).map(HandTarget::new);
+        }
+        // Reachability, not speed: a coarse 20 ms step lets joints travel v_max * 0.02 per
+        // iteration, so 1000 iterations cover any joint's whole range (<= 4.9 rad at >= 2.2 rad/s).
+        run.ik
+            .preview(&targets, REACH_CHECK_DT_S, REACH_CHECK_ITERATIONS)
+            .map(|_| ())
+            .map_err(|e| ControlError::OutOfReach {
+                side: if goals[0].is_some() {
+                    Side::Left
+                } else {
+                    Side::Right
+                },
+                detail: format!("{e:?}"),
+            })
+    }
+
+    fn ik_targets(&self, run: &Running) -> IkTargets {
+        let hand = |i: usize| self.hands[i].at(self.state.time_s).map(HandTarget::new);
+        IkTargets {
+            hands: [hand(0), hand(1)],
+            feet: run.feet,
+            com_xy_m: self.state.com_target_m,
+        }
+    }
+}
+
+mod error;
+mod update;

@@ -1,0 +1,293 @@
+//! One control period of [`Controller`]: sensors in, joint targets out (order in the parent
+//! module's doc).
+
+use nalgebra::{Isometry3, Vector2, Vector6};
+
+use super::{ControlError, Controller, Running};
+use crate::control::preview_control::PreviewController;
+use crate::control::sensor_wrench::{wrench_to_world, zmp_from_soles};
+use crate::control::whole_body_ik::{HandTarget, IkTargets, WholeBodyIk};
+use crate::control::zmp_modification::HandWrench;
+use crate::model::{BaseEstimator, KinematicState};
+use crate::robot_io::{GripRequest, IMU_FRAME, JointCommand, SensorFrame, Wrench};
+
+/// Below this total sole load, N, the measured ZMP is undefined (the robot is in the air).
+const MIN_SOLE_LOAD_N: f64 = 20.0;
+
+fn service<E: std::fmt::Debug>(what: &'static str) -> impl Fn(E) -> ControlError {
+    move |e| ControlError::Service(format!("{what}: {e:?}"))
+}
+
+impl Controller {
+    /// The cart-table ZMP reference of eq. (28) that keeps the full ZMP at the support centre
+    /// under `wrenches` at `points` (hands in `active` only), or the centre itself when ZMP
+    /// modification is off.
+    fn modified_reference(
+        &self,
+        run: &Running,
+        points: &[nalgebra::Vector3<f64>; 2],
+        active: [bool; 2],
+        wrenches: &[Wrench; 2],
+    ) -> Result<Vector2<f64>, ControlError> {
+        if !self.config.zmp_modification {
+            return Ok(run.zmp_ref_m);
+        }
+        let mut hands = [HandWrench::default(); 2];
+        let mut n = 0;
+        for i in 0..2 {
+            if active[i] && wrenches[i] != Wrench::default() {
+                hands[n] = HandWrench {
+                    point_m: points[i],
+                    wrench: wrenches[i],
+                };
+                n += 1;
+            }
+        }
+        self.zmp
+            .modified_zmp_reference(&run.zmp_ref_m, &hands[..n])
+            .map_err(service("ZMP modification"))
+    }
+
+    /// Runs every service for one period on `frame` and returns the joint command.
+    pub fn update(&mut self, frame: &SensorFrame) -> Result<JointCommand, ControlError> {
+        if frame.q.len() != self.model.dof() {
+            return Err(ControlError::BadRequest(format!(
+                "sensor frame has {} joint angles, the model has {} joints",
+                frame.q.len(),
+                self.model.dof()
+            )));
+        }
+        if self.running.is_none() {
+            self.start(frame)?;
+        }
+        let Some(mut run) = self.running.take() else {
+            return Err(ControlError::NotStarted);
+        };
+        let result = self.period(&mut run, frame);
+        self.running = Some(run);
+        result
+    }
+
+    /// First frame: anchor the feet, start the IK and preview control where the robot stands.
+    fn start(&mut self, frame: &SensorFrame) -> Result<(), ControlError> {
+        let sole_names = [
+            self.model
+                .frame_name(self.frames.sole_ft[0])
+                .unwrap_or("LLEG_FT")
+                .to_string(),
+            self.model
+                .frame_name(self.frames.sole_ft[1])
+                .unwrap_or("RLEG_FT")
+                .to_string(),
+        ];
+        let mut base_estimator = BaseEstimator::new(
+            self.model.clone(),
+            IMU_FRAME,
+            [&sole_names[0], &sole_names[1]],
+        )
+        .map_err(ControlError::Model)?;
+        let base = base_estimator
+            .start(&frame.q, &frame.imu.orientation)
+            .map_err(ControlError::Model)?;
+        let anchors = base_estimator.anchors();
+        let (Some(left), Some(right)) = (anchors[0], anchors[1]) else {
+            return Err(ControlError::Service(
+                "base estimator anchored no foot".into(),
+            ));
+        };
+        let mut measured = KinematicState::new(self.model.clone());
+        measured
+            .update(&base, &frame.q)
+            .map_err(ControlError::Model)?;
+        let mut ik = WholeBodyIk::new(self.model.clone(), self.config.ik.clone())
+            .map_err(service("whole-body IK"))?;
+        ik.reset(&base, &frame.q)
+            .map_err(service("whole-body IK"))?;
+        let com = measured.com();
+        let feet = [left, right];
+        let mid = (left.translation.vector + right.translation.vector) * 0.5;
+        let zmp_ref_m = Vector2::new(mid.x, mid.y) + self.config.zmp_offset_m;
+        let preview = PreviewController::new(self.config.preview, Vector2::new(com.x, com.y))
+            .map_err(service("preview control"))?;
+        self.zmp_window = vec![zmp_ref_m; preview.reference_len()];
+        for i in 0..2 {
+            let pose = measured
+                .frame_pose(self.frames.grasp[i])
+                .unwrap_or_else(Isometry3::identity);
+            self.state.hand_pose[i] = pose;
+            self.state.hand_command[i] = pose;
+        }
+        self.state.com_target_m = Vector2::new(com.x, com.y);
+        self.state.zmp_ref_m = zmp_ref_m;
+        self.state.time_s = frame.time_s;
+        self.running = Some(Running {
+            base_estimator,
+            measured,
+            ik,
+            preview,
+            feet,
+            zmp_ref_m,
+        });
+        Ok(())
+    }
+
+    fn period(
+        &mut self,
+        run: &mut Running,
+        frame: &SensorFrame,
+    ) -> Result<JointCommand, ControlError> {
+        let t = frame.time_s;
+        self.state.time_s = t;
+        self.state.holding = frame.holding;
+
+        // 1. Where the robot is, and what it feels.
+        let base = run
+            .base_estimator
+            .update(&frame.q, &frame.imu.orientation, [true, true])
+            .map_err(ControlError::Model)?;
+        run.measured
+            .update(&base, &frame.q)
+            .map_err(ControlError::Model)?;
+        self.state.base = base;
+        self.state.com_m = run.measured.com();
+        let pose = |id| {
+            run.measured
+                .frame_pose(id)
+                .unwrap_or_else(Isometry3::identity)
+        };
+        for i in 0..2 {
+            let hand = pose(self.frames.grasp[i]);
+            self.state.hand_pose[i] = hand;
+            self.state.hand_wrench[i] = wrench_to_world(
+                &frame.wrist[i],
+                &pose(self.frames.wrist_ft[i]),
+                &hand.translation.vector,
+            );
+        }
+        let soles = [pose(self.frames.sole_ft[0]), pose(self.frames.sole_ft[1])];
+        self.state.zmp_m = zmp_from_soles(&frame.ankle, &soles, MIN_SOLE_LOAD_N);
+
+        // 2. Requested force ramps, then eq. (29): the target follows the measured force along r.
+        for i in 0..2 {
+            if let Some(ramp) = self.force_ramp[i] {
+                let (w, done) = ramp.at(t);
+                self.state.target_wrench[i] = w;
+                if let Some((est, _)) = &mut self.estimator[i] {
+                    est.set_target_n(w.force)
+                        .map_err(service("force estimator"))?;
+                }
+                if done {
+                    self.force_ramp[i] = None;
+                }
+            }
+        }
+        for i in 0..2 {
+            if let Some((est, r)) = &mut self.estimator[i] {
+                est.update(t, &self.state.hand_wrench[i].force, r)
+                    .map_err(service("force estimator"))?;
+                self.state.target_wrench[i].force = est.target_n();
+            }
+        }
+
+        // 3. References, and eq. (27) on the force error.
+        let mut targets = [None, None];
+        for (i, target) in targets.iter_mut().enumerate() {
+            let Some(reference) = self.hands[i].at(t) else {
+                if let Some(imp) = self.impedance[i].as_mut() {
+                    imp.reset();
+                }
+                let carried = run.ik.kinematics().frame_pose(self.frames.grasp[i]);
+                self.state.hand_command[i] = carried.unwrap_or(self.state.hand_pose[i]);
+                continue;
+            };
+            let command = match &mut self.impedance[i] {
+                Some(imp) => {
+                    imp.step(
+                        &self.state.hand_wrench[i],
+                        &self.state.target_wrench[i],
+                        &Vector6::zeros(),
+                    )
+                    .map_err(service("impedance"))?;
+                    imp.apply_offset(&reference)
+                }
+                None => reference,
+            };
+            self.state.hand_command[i] = command;
+            *target = Some(HandTarget::new(command));
+        }
+
+        // 4.-5. Eq. (28) and preview control. The modified reference is affine in the target
+        // wrenches for fixed hand points, so over a planned force ramp each future sample is an
+        // interpolation between the references at the ramp's two ends (hand points held).
+        let points = [
+            self.state.hand_command[0].translation.vector,
+            self.state.hand_command[1].translation.vector,
+        ];
+        let active = [targets[0].is_some(), targets[1].is_some()];
+        let now = self.modified_reference(run, &points, active, &self.state.target_wrench)?;
+        self.zmp_window.fill(now);
+        for i in 0..2 {
+            let Some(ramp) = self.force_ramp[i] else {
+                continue;
+            };
+            let mut from = self.state.target_wrench;
+            let mut to = self.state.target_wrench;
+            from[i] = ramp.from;
+            to[i] = ramp.to;
+            let p0 = self.modified_reference(run, &points, active, &from)?;
+            let p1 = self.modified_reference(run, &points, active, &to)?;
+            let a_now = ramp.fraction(t);
+            for (j, slot) in self.zmp_window.iter_mut().enumerate() {
+                let a = ramp.fraction(t + j as f64 * self.config.dt_s);
+                *slot += (p1 - p0) * (a - a_now);
+            }
+        }
+        self.state.zmp_ref_m = run.zmp_ref_m;
+        let cart = run
+            .preview
+            .step(&self.zmp_window)
+            .map_err(service("preview control"))?;
+        self.state.com_target_m = cart.com_m;
+
+        // 6. One whole-body IK step.
+        let ik_targets = IkTargets {
+            hands: targets,
+            feet: run.feet,
+            com_xy_m: cart.com_m,
+        };
+        let report = run
+            .ik
+            .step(&ik_targets, self.config.dt_s)
+            .map_err(service("whole-body IK"))?;
+        self.state.ik_hand_error = report
+            .hands
+            .iter()
+            .flatten()
+            .fold((0.0, 0.0), |(a, b), &(l, r)| {
+                (f64::max(a, l), f64::max(b, r))
+            });
+
+        // Motion-error and separation detection on the measured hands.
+        if let Some((det, target)) = &mut self.detector {
+            let displacement = target.at(t).unwrap_or_else(Isometry3::identity);
+            let forces = [
+                self.state.hand_wrench[0].force,
+                self.state.hand_wrench[1].force,
+            ];
+            det.update(
+                t,
+                &self.state.hand_pose,
+                &forces,
+                &displacement,
+                &mut self.state.events,
+            )
+            .map_err(service("motion-error detector"))?;
+        }
+
+        let (_, q) = run.ik.theta_all();
+        Ok(JointCommand {
+            q_target: q.to_vec(),
+            grip: std::mem::replace(&mut self.grip, [GripRequest::Keep; 2]),
+        })
+    }
+}

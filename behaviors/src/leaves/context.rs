@@ -1,0 +1,186 @@
+//! [`MissionContext`]: the user context `C` of every mission tree (issue 4).
+//!
+//! It owns the [`Controller`], the robot's kinematic [`ObjectModel`] (shape and grasp
+//! candidates only; no mass, centre of mass or friction), the [`StrategySet`], the thresholds
+//! derived from the robot model (eq. (25) hand force limit, eq. (20) tilt/slide thresholds) and
+//! the [`MissionRecord`] of SPO signals and verdicts.
+//!
+//! The runner owns the clock: between two tree ticks it calls [`MissionContext::control_period`]
+//! once per control period (sensor frame in, joint command out, then the robot steps). Leaves
+//! only send requests to the controller and read [`Controller::state`]; none touches the robot.
+
+use nalgebra::{DMatrix, DVector, Isometry3, Vector3};
+
+use crate::control::controller::{ControlError, Controller};
+use crate::control::force_limit::hand_force_limit;
+use crate::control::tilt_slide_threshold::{TiltSlideParams, TiltSlideThresholds};
+use crate::leaves::geometry::reaching_convention;
+use crate::leaves::record::MissionRecord;
+use crate::model::{KinematicState, gravity_torques};
+use crate::object_model::ObjectModel;
+use crate::robot_io::{GRASP_FRAMES, JointCommand, SensorFrame, Side};
+use crate::spo::{LeavingFloorConfig, TiltSlideConfig};
+use crate::strategy::{HandConvention, StrategySet};
+
+/// Settings of a mission that come from the robot or the operator, never from the object.
+#[derive(Clone, Debug)]
+pub struct MissionConfig {
+    /// Cap on the eq. (25) hand force limit for lifting, N per hand (the paper's 20 N,
+    /// Sec. III-C).
+    pub force_cap_n: f64,
+    /// Cap on the eq. (25) hand force limit for the tilt/slide push, N per hand (operator
+    /// setting; default 30 N: at a 1.1 m grasp, eq. (28) then shifts the CoM back by
+    /// 2 × 30 × 1.1 / (m g) ≈ 0.11 m for HRP-2's 58 kg, the most the soles allow).
+    pub push_cap_n: f64,
+    /// Constants and form of eq. (20) (corrected form by default).
+    pub tilt_slide_params: TiltSlideParams,
+    /// Rate thresholds and window of the tilt/slide detector.
+    pub tilt_slide: TiltSlideConfig,
+    /// Window and ratios of the leaving-floor detector.
+    pub leaving_floor: LeavingFloorConfig,
+    /// Hand orientation in each grasp point's contact frame (geometric calculator).
+    pub hand_convention: HandConvention,
+}
+
+impl Default for MissionConfig {
+    fn default() -> Self {
+        MissionConfig {
+            force_cap_n: 20.0,
+            push_cap_n: 30.0,
+            tilt_slide_params: TiltSlideParams::default(),
+            tilt_slide: TiltSlideConfig::default(),
+            leaving_floor: LeavingFloorConfig::default(),
+            // 0.4 rad inward, level: reach measured in `reaching_convention`'s doc.
+            hand_convention: reaching_convention(0.4, 0.0),
+        }
+    }
+}
+
+/// The context every robot leaf works in. See the module doc.
+pub struct MissionContext {
+    /// The control loop (requests and state).
+    pub controller: Controller,
+    /// What the robot knows of the object: shape and grasp candidates, at its believed pose.
+    pub object: ObjectModel,
+    /// The strategies, in priority order.
+    pub strategies: StrategySet,
+    /// Robot-derived settings.
+    pub config: MissionConfig,
+    /// SPO signals, verdicts and notes, for plots, latency and the run summary.
+    pub record: MissionRecord,
+    /// Joint angles of the last sensor frame, rad, URDF order (for eq. (25)).
+    q_rad: Vec<f64>,
+}
+
+/// Why a robot-derived threshold could not be computed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ThresholdError(pub String);
+
+impl std::fmt::Display for ThresholdError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for ThresholdError {}
+
+impl MissionContext {
+    /// A context for one mission. Fails if the force cap is not positive and finite.
+    pub fn new(
+        controller: Controller,
+        object: ObjectModel,
+        strategies: StrategySet,
+        config: MissionConfig,
+    ) -> Result<MissionContext, ThresholdError> {
+        for (what, v) in [("force_cap_n", config.force_cap_n), ("push_cap_n", config.push_cap_n)] {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(ThresholdError(format!(
+                    "{what} {v} N must be positive and finite"
+                )));
+            }
+        }
+        Ok(MissionContext {
+            controller,
+            object,
+            strategies,
+            config,
+            record: MissionRecord::default(),
+            q_rad: Vec::new(),
+        })
+    }
+
+    /// One control period: runs the controller on `frame`, records the SPO signals, and
+    /// returns the command for the robot. The runner calls it between ticks.
+    pub fn control_period(&mut self, frame: &SensorFrame) -> Result<JointCommand, ControlError> {
+        self.q_rad.clone_from(&frame.q);
+        let cmd = self.controller.update(frame)?;
+        self.record
+            .sample(self.controller.state(), &self.config.hand_convention);
+        Ok(cmd)
+    }
+
+    /// The eq. (25) limit on the force the object may exert on hand `side` along the unit
+    /// world direction `dir`, at the last measured configuration, capped by
+    /// [`MissionConfig::force_cap_n`], N. Gravity torques hold the arm with the waist fixed.
+    pub fn hand_force_limit_n(&self, side: Side, dir: Vector3<f64>) -> Result<f64, ThresholdError> {
+        Ok(self.raw_force_limit_n(side, dir)?.min(self.config.force_cap_n))
+    }
+
+    /// As [`MissionContext::hand_force_limit_n`], capped by [`MissionConfig::push_cap_n`].
+    pub fn push_force_limit_n(&self, side: Side, dir: Vector3<f64>) -> Result<f64, ThresholdError> {
+        Ok(self.raw_force_limit_n(side, dir)?.min(self.config.push_cap_n))
+    }
+
+    /// The uncapped eq. (25) limit, N.
+    fn raw_force_limit_n(&self, side: Side, dir: Vector3<f64>) -> Result<f64, ThresholdError> {
+        let model = self.controller.model();
+        let err = |what: &str, e: &dyn std::fmt::Debug| {
+            ThresholdError(format!(
+                "eq. (25) force limit, {} hand: {what}: {e:?}",
+                side.name()
+            ))
+        };
+        if self.q_rad.len() != model.dof() {
+            return Err(ThresholdError(
+                "eq. (25) force limit: no sensor frame read yet".into(),
+            ));
+        }
+        let n = dir.norm();
+        if !(n.is_finite() && n > 0.0) {
+            return Err(ThresholdError(format!(
+                "eq. (25) force limit: direction {dir:?} is not a non-zero vector"
+            )));
+        }
+        let mut ks = KinematicState::new(model.clone());
+        ks.update(&self.controller.state().base, &self.q_rad)
+            .map_err(|e| err("kinematics", &e))?;
+        let grasp = model
+            .frame_id(GRASP_FRAMES[side.index()])
+            .map_err(|e| err("grasp frame", &e))?;
+        let body = model.root();
+        let tau0 = gravity_torques(&ks, &[body]).map_err(|e| err("gravity torques", &e))?;
+        let jac = ks.frame_jacobian(grasp).map_err(|e| err("Jacobian", &e))?;
+        // Force rows of the hand Jacobian, joint columns only (the waist is held fixed).
+        let dof = model.dof();
+        let j = DMatrix::from_fn(3, dof, |r, c| jac[(r, 6 + c)]);
+        let tau_max = DVector::from_iterator(dof, model.joints().iter().map(|jt| jt.effort));
+        let r = DVector::from_column_slice((dir / n).as_slice());
+        let lim = hand_force_limit(&j, &tau0, &tau_max, &r).map_err(|e| err("limit", &e))?;
+        Ok(lim.max_force_n)
+    }
+
+    /// Eq. (20) thresholds for a grasp `grasp_height_m` above the floor.
+    pub fn tilt_slide_thresholds(
+        &self,
+        grasp_height_m: f64,
+    ) -> Result<TiltSlideThresholds, ThresholdError> {
+        TiltSlideThresholds::new(&self.config.tilt_slide_params, grasp_height_m)
+            .map_err(|e| ThresholdError(format!("eq. (20) thresholds: {e}")))
+    }
+
+    /// Moves the believed object pose (after an executed motion the robot assumes the object
+    /// followed its plan, which the motion-error detector checked).
+    pub fn set_object_pose(&mut self, pose: Isometry3<f64>) {
+        self.object = self.object.with_pose(pose);
+    }
+}

@@ -1,0 +1,40 @@
+//! The robot leaves of the mission trees (issue 4) and their context.
+//!
+//! * [`context::MissionContext`]: the tree's user context (controller, object model,
+//!   strategies, robot-derived thresholds, record); the runner steps it between ticks.
+//! * [`hands`]: `reach`, `grasp`, `release`.
+//! * [`leaving_floor_spo`], [`tilt_slide_spo`]: the two SPOs of Sec. III.
+//! * [`choice`]: `strategy_for_verdict`, `select_grasp_point`, `mission_failure`,
+//!   `strings_equal`.
+//! * [`execute_strategy`]: eq. (1) motion -> hand poses -> controller, estimator on.
+//!
+//! [`crate::registry::register_robot_leaves`] registers them all. Every leaf only sends requests
+//! to the controller and reads its state; a failing leaf records why in
+//! [`record::MissionRecord::notes`].
+
+pub mod choice;
+pub mod context;
+pub mod execute_strategy;
+pub mod geometry;
+pub mod hands;
+pub mod leaving_floor_spo;
+pub mod record;
+pub mod tilt_slide_spo;
+
+pub use context::{MissionConfig, MissionContext, ThresholdError};
+pub use record::{MissionRecord, SignalSample, VerdictRecord};
+
+use haul_engine::{Status, TickCtx};
+
+/// Records `leaf: message` as a note at the tick's sim time, logs it, and returns `Failure`.
+pub fn fail(
+    ctx: &mut TickCtx<'_, MissionContext>,
+    leaf: &str,
+    message: impl Into<String>,
+) -> Status {
+    let now = ctx.now_s();
+    let text = format!("{leaf}: {}", message.into());
+    tracing::warn!(target: "haul_behaviors::leaves", t = now, "{text}");
+    ctx.user().record.note(now, text);
+    Status::Failure
+}

@@ -1,0 +1,274 @@
+//! `tilt_slide_spo`: the Object Tilt / Slide Detection (Sec. III-B, Fig. 11) as a leaf.
+//!
+//! With the object grasped and impedance on, the forward push (the object's push back on each
+//! hand, `f_trg,x < 0` in robot_io's sign) ramps quasi-statically towards the eq. (25) limit
+//! for that direction, capped. Each tick feeds [`TiltSlideDetector`] the hands' mean x and pitch
+//! (x_h, θ_h, eq. 16) with the eq. (20) thresholds for the measured grasp height. On a verdict
+//! (`slide`, `tilt`) or, after the force has stayed at its limit for `hold_s` or the hands have
+//! moved `max_push_m`, `still`, the hands are held where they are, the push ramps off, and the
+//! leaf succeeds with the verdict, x_h and θ_h. It fails only when it cannot run, saying why.
+
+use std::rc::Rc;
+
+use haul_engine::{
+    In, Leaf, LeafKind, LeafSpec, Out, PortIndex, PortSpec, PortType, Status, TickCtx, Value,
+};
+use nalgebra::{Point3, Vector3};
+
+use crate::leaves::context::MissionContext;
+use crate::leaves::fail;
+use crate::leaves::geometry::hand_pitch_rad;
+use crate::leaves::record::VerdictRecord;
+use crate::robot_io::{Side, Wrench};
+use crate::spo::{TiltSlideDetector, TiltSlideThresholds};
+
+/// Ramp used to take the push off after the verdict, s (see `Controller::set_target_force`).
+const UNLOAD_RAMP_S: f64 = 1.0;
+
+/// The leaf.
+pub struct TiltSlideSpo {
+    rate: In<f64>,
+    hold: In<f64>,
+    max_push: In<f64>,
+    verdict_out: Out<Rc<str>>,
+    x_out: Out<f64>,
+    theta_out: Out<f64>,
+    run: Option<Run>,
+}
+
+struct Run {
+    det: TiltSlideDetector,
+    start_s: f64,
+    x0_m: f64,
+    limit_reached_s: Option<f64>,
+    unloading: bool,
+    thresholds: TiltSlideThresholds,
+}
+
+fn hands_signal(m: &MissionContext) -> (f64, f64) {
+    let p = &m.controller.state().hand_pose;
+    let c = &m.config.hand_convention.hand_in_contact;
+    (
+        0.5 * (p[0].translation.x + p[1].translation.x),
+        0.5 * (hand_pitch_rad(&p[0], &c[0]) + hand_pitch_rad(&p[1], &c[1])),
+    )
+}
+
+impl TiltSlideSpo {
+    /// The leaf's declaration.
+    pub fn spec() -> LeafSpec {
+        LeafSpec {
+            name: "tilt_slide_spo",
+            doc: "Sec. III-B: pushes forward quasi-statically with impedance on; verdict slide, tilt or still.",
+            kind: LeafKind::Action,
+            ports: vec![
+                PortSpec::input(
+                    "rate_n_s",
+                    PortType::Float,
+                    "forward push ramp per hand, N/s (quasi-static)",
+                )
+                .with_default(Value::Float(4.0)),
+                PortSpec::input(
+                    "hold_s",
+                    PortType::Float,
+                    "time at the force limit without a verdict before `still`, s",
+                )
+                .with_default(Value::Float(1.0)),
+                PortSpec::input(
+                    "max_push_m",
+                    PortType::Float,
+                    "hand travel without a verdict before `still`, m",
+                )
+                .with_default(Value::Float(0.08)),
+                PortSpec::output("verdict", PortType::String, "slide, tilt or still")
+                    .with_default_key("ts_verdict"),
+                PortSpec::output(
+                    "x_h_m",
+                    PortType::Float,
+                    "hand displacement x_h at the verdict, m",
+                )
+                .with_default_key("x_h_m"),
+                PortSpec::output(
+                    "theta_h_rad",
+                    PortType::Float,
+                    "hand pitch change θ_h at the verdict, rad",
+                )
+                .with_default_key("theta_h_rad"),
+            ],
+        }
+    }
+
+    /// Builds an instance.
+    pub fn make(p: &PortIndex<'_>) -> Result<Box<dyn Leaf<MissionContext>>, String> {
+        Ok(Box::new(TiltSlideSpo {
+            rate: p.input("rate_n_s")?,
+            hold: p.input("hold_s")?,
+            max_push: p.input("max_push_m")?,
+            verdict_out: p.output("verdict")?,
+            x_out: p.output("x_h_m")?,
+            theta_out: p.output("theta_h_rad")?,
+            run: None,
+        }))
+    }
+
+    fn start(&mut self, ctx: &mut TickCtx<'_, MissionContext>) -> Result<(), String> {
+        let rate = ctx.read(&self.rate).map_err(|e| e.to_string())?;
+        if !(rate.is_finite() && rate > 0.0) {
+            return Err(format!("rate_n_s {rate} must be positive"));
+        }
+        let now = ctx.now_s();
+        let m = ctx.user();
+        let floor = m.object.pose() * Point3::new(0.0, 0.0, m.object.bottom_z_m());
+        let p = &m.controller.state().hand_pose;
+        let h = 0.5 * (p[0].translation.z + p[1].translation.z) - floor.z;
+        let th = m.tilt_slide_thresholds(h).map_err(|e| e.to_string())?;
+        let thresholds = TiltSlideThresholds {
+            x_h_th_m: th.x_threshold_m,
+            theta_h_th_rad: th.theta_threshold_rad,
+            grasp_height_m: h,
+        };
+        let det = TiltSlideDetector::new(&m.strategies, m.config.tilt_slide, thresholds)
+            .map_err(|e| e.to_string())?;
+        // The object pushes each hand back: r = -x (robot_io sign).
+        let back = Vector3::new(-1.0, 0.0, 0.0);
+        let f_lim = m
+            .push_force_limit_n(Side::Left, back)
+            .map_err(|e| e.to_string())?
+            .min(
+                m.push_force_limit_n(Side::Right, back)
+                    .map_err(|e| e.to_string())?,
+            );
+        // Take over any impedance offset left by an earlier leaf into the reference before
+        // restarting impedance from a zero offset: no jump of the hands (a jump of a millimetre
+        // or two overloads the grasp, measured: the sim's 150 N grip limit).
+        m.controller.hold();
+        for s in Side::BOTH {
+            let c = &mut m.controller;
+            c.set_impedance(s, true).map_err(|e| e.to_string())?;
+            // The push only, no preload (see leaving_floor_spo: a preload in f_trg moves the CoM).
+            let target = Wrench {
+                force: back * f_lim,
+                torque: Vector3::zeros(),
+            };
+            c.set_target_force(s, target, f_lim / rate)
+                .map_err(|e| e.to_string())?;
+        }
+        let (x0, _) = hands_signal(m);
+        m.record.note(
+            now,
+            format!(
+                "tilt_slide_spo: h = {h:.3} m, x_h,th = {:.3} m, θ_h,th = {:.3} rad, push to {f_lim:.2} N per hand",
+                th.x_threshold_m, th.theta_threshold_rad
+            ),
+        );
+        self.run = Some(Run {
+            det,
+            start_s: now,
+            x0_m: x0,
+            limit_reached_s: None,
+            unloading: false,
+            thresholds,
+        });
+        Ok(())
+    }
+
+    fn step(&mut self, ctx: &mut TickCtx<'_, MissionContext>) -> Result<Status, String> {
+        let now = ctx.now_s();
+        let hold_s = ctx.read(&self.hold).map_err(|e| e.to_string())?;
+        let max_push = ctx.read(&self.max_push).map_err(|e| e.to_string())?;
+        let Some(run) = &mut self.run else {
+            return Err("not started".into());
+        };
+        let m = ctx.user();
+        if run.unloading {
+            let c = &m.controller;
+            return Ok(
+                if c.force_settled(Side::Left) && c.force_settled(Side::Right) {
+                    Status::Success
+                } else {
+                    Status::Running
+                },
+            );
+        }
+        let (x, th) = hands_signal(m);
+        let settled =
+            m.controller.force_settled(Side::Left) && m.controller.force_settled(Side::Right);
+        if settled && run.limit_reached_s.is_none() {
+            run.limit_reached_s = Some(now);
+        }
+        let mut v = run
+            .det
+            .update(now, x, th)
+            .map_err(|e| e.to_string())?
+            .cloned();
+        let timed_out = run.limit_reached_s.is_some_and(|t| now - t >= hold_s);
+        if v.is_none() && (timed_out || (x - run.x0_m).abs() >= max_push) {
+            v = Some(run.det.end_of_probe(now).clone());
+        }
+        let Some(v) = v else {
+            return Ok(Status::Running);
+        };
+        m.record.verdicts.push(VerdictRecord {
+            probe: "tilt_slide".into(),
+            verdict: v.verdict.clone(),
+            start_s: run.start_s,
+            time_s: v.time_s,
+            values: vec![
+                ("x_h_m".into(), v.x_h_m),
+                ("theta_h_rad".into(), v.theta_h_rad),
+                ("x_h_th_m".into(), run.thresholds.x_h_th_m),
+                ("theta_h_th_rad".into(), run.thresholds.theta_h_th_rad),
+                ("grasp_height_m".into(), run.thresholds.grasp_height_m),
+                ("by_rate".into(), f64::from(u8::from(v.by_rate))),
+            ],
+        });
+        // Hold the hands where they are commanded now (offset included), restart impedance
+        // from a zero offset on that reference, and take the push off.
+        m.controller.hold();
+        for s in Side::BOTH {
+            m.controller
+                .set_impedance(s, true)
+                .map_err(|e| e.to_string())?;
+            m.controller
+                .set_target_force(s, Wrench::default(), UNLOAD_RAMP_S)
+                .map_err(|e| e.to_string())?;
+        }
+        run.unloading = true;
+        ctx.write(&self.verdict_out, Rc::from(v.verdict.as_str()))
+            .map_err(|e| e.to_string())?;
+        ctx.write(&self.x_out, v.x_h_m).map_err(|e| e.to_string())?;
+        ctx.write(&self.theta_out, v.theta_h_rad)
+            .map_err(|e| e.to_string())?;
+        Ok(Status::Running)
+    }
+}
+
+impl Leaf<MissionContext> for TiltSlideSpo {
+    fn on_start(&mut self, ctx: &mut TickCtx<'_, MissionContext>) -> Status {
+        self.run = None;
+        if let Err(e) = self.start(ctx) {
+            return fail(ctx, "tilt_slide_spo", e);
+        }
+        match self.step(ctx) {
+            Ok(s) => s,
+            Err(e) => fail(ctx, "tilt_slide_spo", e),
+        }
+    }
+
+    fn on_running(&mut self, ctx: &mut TickCtx<'_, MissionContext>) -> Status {
+        match self.step(ctx) {
+            Ok(s) => s,
+            Err(e) => fail(ctx, "tilt_slide_spo", e),
+        }
+    }
+
+    fn on_halted(&mut self, ctx: &mut TickCtx<'_, MissionContext>) {
+        self.run = None;
+        let c = &mut ctx.user().controller;
+        c.hold();
+        for s in Side::BOTH {
+            let _ = c.set_impedance(s, true);
+            let _ = c.set_target_force(s, Wrench::default(), UNLOAD_RAMP_S);
+        }
+    }
+}

@@ -1,0 +1,232 @@
+//! The Object Leaving Floor Detection (Sec. III-C 3, Fig. 10), probe name `leaving_floor`.
+//!
+//! The leaf raises the commanded upward hand force quasi-statically and feeds, each tick, per
+//! hand `[left, right]`: the commanded upward force the hand applies to the object, and the
+//! measured reaction, both as positive magnitudes in N (the reaction is −f_z of the wrist
+//! reading in the world frame, since readings are the force of the object on the hand, see
+//! [`crate::robot_io`]).
+//!
+//! While the object stands on the floor the reaction follows the command; once the hands carry
+//! its whole weight it leaves the floor and the reaction stops rising ("saturation", eq. 21 and
+//! ref. [12]). The test runs on the sums over both hands (a centre of mass off the middle
+//! shares the weight unevenly, but both readings stop rising together):
+//!
+//! 1. least-squares slopes over a window of `window_s` of the commanded and measured sums;
+//! 2. *armed* once the measured slope has been at least `tracking_ratio` of the commanded one
+//!    (the hands are in contact and the reaction follows; this rejects the start-up lag);
+//! 3. *lifted* when armed, the command rises at `min_command_rate_n_s` or more, and the measured
+//!    slope falls below `saturation_ratio` of the commanded one; the saturation force is the
+//!    measured force per hand at that sample;
+//! 4. *still* when a hand's command reaches f_z,th (eq. 25 capped, 20 N in the paper; input).
+//!
+//! # Latency
+//! After saturation the measured sum is flat; a fraction u of the window after the kink makes
+//! the slope ratio `1 − 3u² + 2u³` (see [`crate::spo::slope_window`]), below 0.3 once u > 0.637:
+//! 0.637 × 0.15 s = 0.096 s, plus one 10 ms tick, without noise. With noise the ratio
+//! fluctuates, but a window lying wholly after the kink holds only noise: as long as the noise
+//! slope stays below `saturation_ratio` × the commanded rate, the verdict comes at most one
+//! window plus one tick after saturation, 0.16 s, inside issue 4's 0.2 s.
+//!
+//! # Why this is not written as a key-motion pattern
+//! The generic matcher compares an *object motion* with ṽ (Table II: ż > ε). This probe
+//! measures no object motion, only forces; saturation is a test on force slopes. So the
+//! detector is its own state machine, configured by [`LeavingFloorConfig`]; it takes from YAML
+//! only which strategy (and verdict label) the probe proves, `lift` / `lifted`.
+//!
+//! # Noise
+//! With N samples over W the slope noise is σ √(12/N)/W: for W = 0.15 s, N = 15, a per-hand
+//! force noise of 0.05 N gives 0.42 N/s on the sum, a tenth of a 2 N/s-per-hand ramp, far from
+//! the 0.7 → 0.3 drop the test needs.
+
+use super::error::{SpoError, check_sample};
+use super::slope_window::SlopeWindow;
+use crate::strategy::StrategySet;
+
+/// Probe name in strategy YAML.
+pub const PROBE: &str = "leaving_floor";
+
+/// Tunable parts of the detector (defaults documented per field).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct LeavingFloorConfig {
+    /// Slope window, s (default 0.15; bounds the latency, see the module doc).
+    pub window_s: f64,
+    /// Measured/commanded slope ratio below which the reaction is saturated (default 0.3).
+    pub saturation_ratio: f64,
+    /// Ratio the reaction must reach first to arm the test (default 0.7).
+    pub tracking_ratio: f64,
+    /// Minimum rate of the commanded sum for the ratio to be meaningful, N/s (default 0.5).
+    pub min_command_rate_n_s: f64,
+}
+
+impl Default for LeavingFloorConfig {
+    fn default() -> Self {
+        LeavingFloorConfig {
+            window_s: 0.15,
+            saturation_ratio: 0.3,
+            tracking_ratio: 0.7,
+            min_command_rate_n_s: 0.5,
+        }
+    }
+}
+
+/// What the probe concluded.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LeavingFloorOutcome {
+    /// The reaction saturated: the object leaves the floor.
+    Lifted,
+    /// The command reached f_z,th without saturation.
+    Still,
+}
+
+/// The verdict and the forces at that moment.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LeavingFloorVerdict {
+    /// Outcome.
+    pub outcome: LeavingFloorOutcome,
+    /// Label: the YAML verdict of the lift strategy (`lifted`) or `still`.
+    pub verdict: String,
+    /// The strategy proved (`lift`), or `None` for still.
+    pub strategy: Option<String>,
+    /// Sim time of the verdict, s.
+    pub time_s: f64,
+    /// Measured force per hand at the verdict, N (the saturation force when lifted).
+    pub measured_n: [f64; 2],
+    /// Commanded force per hand at the verdict, N.
+    pub command_n: [f64; 2],
+}
+
+/// The leaving-floor state machine.
+#[derive(Clone, Debug)]
+pub struct LeavingFloorDetector {
+    config: LeavingFloorConfig,
+    f_z_th_n: f64,
+    lift_strategy: String,
+    lift_verdict: String,
+    cmd: SlopeWindow,
+    meas: SlopeWindow,
+    armed: bool,
+    last_t_s: Option<f64>,
+    verdict: Option<LeavingFloorVerdict>,
+}
+
+impl LeavingFloorDetector {
+    /// Builds the detector. `f_z_th_n` is the per-hand force limit (eq. 25 capped). The strategy
+    /// proved and its label come from the highest-priority strategy of `set` naming this probe.
+    pub fn new(
+        set: &StrategySet,
+        config: LeavingFloorConfig,
+        f_z_th_n: f64,
+    ) -> Result<LeavingFloorDetector, SpoError> {
+        let c = config;
+        let ok = c.window_s.is_finite()
+            && c.window_s > 0.0
+            && c.min_command_rate_n_s.is_finite()
+            && c.min_command_rate_n_s > 0.0
+            && c.saturation_ratio > 0.0
+            && c.saturation_ratio < c.tracking_ratio
+            && c.tracking_ratio <= 1.0;
+        if !ok {
+            return Err(SpoError::new(
+                PROBE,
+                format!("config {c:?}: need window, rate > 0 and 0 < saturation < tracking <= 1"),
+            ));
+        }
+        if !(f_z_th_n.is_finite() && f_z_th_n > 0.0) {
+            return Err(SpoError::new(
+                PROBE,
+                format!("f_z_th {f_z_th_n} N must be positive"),
+            ));
+        }
+        let s = set
+            .for_probe(PROBE)
+            .next()
+            .ok_or_else(|| SpoError::new(PROBE, "no strategy names this probe"))?;
+        let verdict = s
+            .key_motion
+            .as_ref()
+            .map(|k| k.verdict.clone())
+            .unwrap_or_default();
+        Ok(LeavingFloorDetector {
+            config,
+            f_z_th_n,
+            lift_strategy: s.name.clone(),
+            lift_verdict: verdict,
+            cmd: SlopeWindow::new(c.window_s),
+            meas: SlopeWindow::new(c.window_s),
+            armed: false,
+            last_t_s: None,
+            verdict: None,
+        })
+    }
+
+    /// Feeds one sample; returns the verdict once there is one (then it never changes).
+    pub fn update(
+        &mut self,
+        t_s: f64,
+        command_n: [f64; 2],
+        measured_n: [f64; 2],
+    ) -> Result<Option<&LeavingFloorVerdict>, SpoError> {
+        if self.verdict.is_some() {
+            return Ok(self.verdict.as_ref());
+        }
+        check_sample(
+            PROBE,
+            self.last_t_s,
+            t_s,
+            &[
+                ("left command", command_n[0]),
+                ("right command", command_n[1]),
+                ("left measured", measured_n[0]),
+                ("right measured", measured_n[1]),
+            ],
+        )?;
+        self.last_t_s = Some(t_s);
+        self.cmd.push(t_s, command_n[0] + command_n[1]);
+        self.meas.push(t_s, measured_n[0] + measured_n[1]);
+        if let (Some(bc), Some(bm)) = (self.cmd.slope(), self.meas.slope())
+            && bc >= self.config.min_command_rate_n_s
+        {
+            let ratio = bm / bc;
+            if ratio >= self.config.tracking_ratio {
+                self.armed = true;
+            } else if self.armed && ratio < self.config.saturation_ratio {
+                self.verdict = Some(LeavingFloorVerdict {
+                    outcome: LeavingFloorOutcome::Lifted,
+                    verdict: self.lift_verdict.clone(),
+                    strategy: Some(self.lift_strategy.clone()),
+                    time_s: t_s,
+                    measured_n,
+                    command_n,
+                });
+                return Ok(self.verdict.as_ref());
+            }
+        }
+        if command_n.iter().any(|f| *f >= self.f_z_th_n) {
+            self.verdict = Some(LeavingFloorVerdict {
+                outcome: LeavingFloorOutcome::Still,
+                verdict: "still".into(),
+                strategy: None,
+                time_s: t_s,
+                measured_n,
+                command_n,
+            });
+        }
+        Ok(self.verdict.as_ref())
+    }
+
+    /// Whether the reaction has been seen following the command.
+    pub fn armed(&self) -> bool {
+        self.armed
+    }
+
+    /// The verdict, if any.
+    pub fn verdict(&self) -> Option<&LeavingFloorVerdict> {
+        self.verdict.as_ref()
+    }
+
+    /// The per-hand force limit f_z,th, N.
+    pub fn f_z_th_n(&self) -> f64 {
+        self.f_z_th_n
+    }
+}

@@ -1,0 +1,218 @@
+//! The Object Tilt / Slide Detection (Sec. III-B 3, Fig. 11) as an instance of the generic
+//! key-motion matcher, probe name `tilt_slide`.
+//!
+//! The leaf pushes forward quasi-statically with impedance on and feeds, each tick, the hands'
+//! x position x_h (m) and pitch θ_h (rad; positive when the object tips forward, the sign of
+//! β, eq. 16: ẋ_h ≈ ẋ, θ̇_h ≈ β̇). The detector observes only x and β of the object motion:
+//!
+//! * displacement since the first sample, `(Δx_h, -, -, -, Δθ_h, -)`, compared by the strategies'
+//!   `displacement` patterns with `$x_h_th` and `$theta_h_th` (the paper's procedure, thresholds
+//!   of eq. 20 computed from the robot model by `control::tilt_slide_threshold`, passed in);
+//! * rates, the least-squares slopes over a window of `window_s`, `(ẋ_h, -, -, -, θ̇_h, -)`,
+//!   compared by the `rate` patterns of Table I with `$xdot_th` and `$betadot_th`.
+//!
+//! The verdict is the first strategy, in priority order, matched by either (eq. 9); its label
+//! (`slide`, `tilt`) comes from the YAML. [`TiltSlideDetector::end_of_probe`] gives `still`.
+//!
+//! # Rate thresholds, and why the slide threshold grows with the grasp height
+//! A tilting object moves the hands by ẋ_h = h θ̇_h (eq. 18 differentiated, h the grasp
+//! height above the floor), so a slide test `ẋ_h > ẋ_th` with `|θ̇_h| < β̇_th` would call a
+//! tilting object "slide" whenever h β̇ > ẋ_th while β̇ < β̇_th. Setting, as eq. (20) does for
+//! displacements, `ẋ_th = h β̇_th + ẋ_mrg` puts the slide threshold above the tilt line by a
+//! margin: a pure tilt then satisfies `ẋ_h > ẋ_th` only if θ̇_h > β̇_th + ẋ_mrg/h, which the
+//! slide pattern excludes. Both are parameters given to the YAML.
+//!
+//! # Latency
+//! With the post-onset rate above its threshold, the slope test fires at most one window after
+//! the onset (see [`crate::spo::slope_window`]), plus one sample period: 0.1 s + 0.01 s with the
+//! defaults and the 10 ms tree tick, inside issue 4's 0.2 s.
+//!
+//! # Noise
+//! The LS slope over N samples spanning W has standard deviation σ √(12/N) / W; with W = 0.1 s
+//! and N = 10 that is 11 σ, so β̇_th = 0.02 rad/s stays 5 σ above noise for σ_θ ≤ 0.4 mrad.
+
+use super::error::{SpoError, check_sample};
+use super::key_motion_matcher::KeyMotionMatcher;
+use super::slope_window::SlopeWindow;
+use crate::strategy::{Params, StrategySet};
+
+/// Probe name in strategy YAML.
+pub const PROBE: &str = "tilt_slide";
+
+/// Tunable parts of the detector (defaults documented per field).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct TiltSlideConfig {
+    /// Slope window, s (default 0.1: one window bounds the latency, 10 samples at a 10 ms tick).
+    pub window_s: f64,
+    /// Tilt rate threshold β̇_th, rad/s (default 0.02: 5 σ above 0.4 mrad of θ_h noise; a push
+    /// at 0.05 m/s grasped at h ≤ 1.5 m tilts at ≥ 0.033 rad/s, above it).
+    pub betadot_th_rad_s: f64,
+    /// Margin ẋ_mrg of the slide rate threshold above the tilt line, m/s (default 0.005).
+    pub xdot_mrg_m_s: f64,
+}
+
+impl Default for TiltSlideConfig {
+    fn default() -> Self {
+        TiltSlideConfig {
+            window_s: 0.1,
+            betadot_th_rad_s: 0.02,
+            xdot_mrg_m_s: 0.005,
+        }
+    }
+}
+
+/// The thresholds from the robot model and the grasp, for one probe.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TiltSlideThresholds {
+    /// x_h,th of eq. (20), m.
+    pub x_h_th_m: f64,
+    /// θ_h,th, rad.
+    pub theta_h_th_rad: f64,
+    /// Height of the grasp point above the floor, m (kinematic; sets ẋ_th).
+    pub grasp_height_m: f64,
+}
+
+/// A tilt/slide verdict and the signals at that moment.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TiltSlideVerdict {
+    /// Label from the YAML (`slide`, `tilt`), or `still`.
+    pub verdict: String,
+    /// The strategy matched, or `None` for `still`.
+    pub strategy: Option<String>,
+    /// Sim time of the verdict, s.
+    pub time_s: f64,
+    /// Δx_h since the probe started, m.
+    pub x_h_m: f64,
+    /// Δθ_h since the probe started, rad.
+    pub theta_h_rad: f64,
+    /// ẋ_h estimate, m/s, when the window was ready.
+    pub xdot_m_s: Option<f64>,
+    /// θ̇_h estimate, rad/s, when the window was ready.
+    pub thetadot_rad_s: Option<f64>,
+    /// Whether the rate pattern matched (onset detection).
+    pub by_rate: bool,
+    /// Whether the displacement pattern matched (paper's thresholds).
+    pub by_displacement: bool,
+}
+
+/// The tilt/slide state machine. Feed samples with [`TiltSlideDetector::update`].
+#[derive(Clone, Debug)]
+pub struct TiltSlideDetector {
+    matcher: KeyMotionMatcher,
+    x_win: SlopeWindow,
+    th_win: SlopeWindow,
+    start: Option<(f64, f64)>,
+    last: Option<(f64, f64, f64)>,
+    verdict: Option<TiltSlideVerdict>,
+}
+
+impl TiltSlideDetector {
+    /// Builds the detector from the strategies of `set` whose probe is `tilt_slide`. Binds
+    /// `$x_h_th`, `$theta_h_th`, `$xdot_th` (= h β̇_th + ẋ_mrg) and `$betadot_th`.
+    pub fn new(
+        set: &StrategySet,
+        config: TiltSlideConfig,
+        th: TiltSlideThresholds,
+    ) -> Result<TiltSlideDetector, SpoError> {
+        let ok = |v: f64| v.is_finite() && v > 0.0;
+        if !ok(config.window_s) || !ok(config.betadot_th_rad_s) || !ok(config.xdot_mrg_m_s) {
+            return Err(SpoError::new(
+                PROBE,
+                format!("config {config:?} must be positive"),
+            ));
+        }
+        if !ok(th.x_h_th_m) || !ok(th.theta_h_th_rad) || !ok(th.grasp_height_m) {
+            return Err(SpoError::new(
+                PROBE,
+                format!("thresholds {th:?} must be positive"),
+            ));
+        }
+        let mut params = Params::new();
+        params.insert("x_h_th".into(), th.x_h_th_m);
+        params.insert("theta_h_th".into(), th.theta_h_th_rad);
+        params.insert("betadot_th".into(), config.betadot_th_rad_s);
+        params.insert(
+            "xdot_th".into(),
+            th.grasp_height_m * config.betadot_th_rad_s + config.xdot_mrg_m_s,
+        );
+        let matcher = KeyMotionMatcher::new(set, PROBE, &params)
+            .map_err(|e| SpoError::new(PROBE, e.to_string()))?;
+        Ok(TiltSlideDetector {
+            matcher,
+            x_win: SlopeWindow::new(config.window_s),
+            th_win: SlopeWindow::new(config.window_s),
+            start: None,
+            last: None,
+            verdict: None,
+        })
+    }
+
+    /// Feeds one sample; returns the verdict once there is one (then it never changes).
+    pub fn update(
+        &mut self,
+        t_s: f64,
+        x_h_m: f64,
+        theta_h_rad: f64,
+    ) -> Result<Option<&TiltSlideVerdict>, SpoError> {
+        if self.verdict.is_some() {
+            return Ok(self.verdict.as_ref());
+        }
+        check_sample(
+            PROBE,
+            self.last.map(|l| l.0),
+            t_s,
+            &[("x_h", x_h_m), ("theta_h", theta_h_rad)],
+        )?;
+        let (x0, th0) = *self.start.get_or_insert((x_h_m, theta_h_rad));
+        let (dx, dth) = (x_h_m - x0, theta_h_rad - th0);
+        self.last = Some((t_s, dx, dth));
+        self.x_win.push(t_s, dx);
+        self.th_win.push(t_s, dth);
+        let (xd, thd) = (self.x_win.slope(), self.th_win.slope());
+        let rate = [xd, None, None, None, thd, None];
+        let disp = [Some(dx), None, None, None, Some(dth), None];
+        if let Some(m) = self.matcher.verdict(&rate, &disp) {
+            self.verdict = Some(TiltSlideVerdict {
+                verdict: m.candidate.verdict.clone(),
+                strategy: Some(m.candidate.strategy.clone()),
+                time_s: t_s,
+                x_h_m: dx,
+                theta_h_rad: dth,
+                xdot_m_s: xd,
+                thetadot_rad_s: thd,
+                by_rate: m.by_rate,
+                by_displacement: m.by_displacement,
+            });
+        }
+        Ok(self.verdict.as_ref())
+    }
+
+    /// The push reached the end of the probe distance: the verdict is `still` unless one was
+    /// already given.
+    pub fn end_of_probe(&mut self, t_s: f64) -> &TiltSlideVerdict {
+        let (_, dx, dth) = self.last.unwrap_or((t_s, 0.0, 0.0));
+        let (xd, thd) = (self.x_win.slope(), self.th_win.slope());
+        self.verdict.get_or_insert_with(|| TiltSlideVerdict {
+            verdict: "still".into(),
+            strategy: None,
+            time_s: t_s,
+            x_h_m: dx,
+            theta_h_rad: dth,
+            xdot_m_s: xd,
+            thetadot_rad_s: thd,
+            by_rate: false,
+            by_displacement: false,
+        })
+    }
+
+    /// The verdict, if any.
+    pub fn verdict(&self) -> Option<&TiltSlideVerdict> {
+        self.verdict.as_ref()
+    }
+
+    /// The matcher (for traces: candidates and bound thresholds).
+    pub fn matcher(&self) -> &KeyMotionMatcher {
+        &self.matcher
+    }
+}

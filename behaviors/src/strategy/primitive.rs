@@ -1,0 +1,321 @@
+//! The primitives an object motion r(t) (eq. 1) is composed of, as written in strategy YAML.
+//!
+//! ```yaml
+//! motion:
+//!   cycles: 3                      # the step list is repeated this many times
+//!   steps:
+//!     - translate: { by_m: [0.06, 0, 0], frame: heading, duration_s: 3.0 }
+//!     - rotate: { about: front_bottom_edge, angle_rad: 1.5708, duration_s: 4.0 }
+//!     - rotate: { about: left_front_corner, axis: vertical, angle_rad: 0.2, duration_s: 2.0 }
+//!     - raise: { dz_m: 0.07, duration_s: 2.0 }
+//!     - hold: { duration_s: 1.0 }
+//! ```
+//!
+//! * `translate`: move by `by_m` (m) expressed in `frame`: `heading` (default: the object's
+//!   yaw-only frame at the start of the step, x horizontal along the object's x, z vertical),
+//!   `world`, or `object` (the object frame at the start of the step, tilt included).
+//! * `rotate`: rotate by `angle_rad` (right-hand rule) about a line through a feature of the
+//!   bottom contact hull ([`HullFeature`]): a bottom edge or corner, taken where it is at the
+//!   start of the step (it moves with the object). `axis` is `edge` (the edge's own direction,
+//!   +y of the object frame for the front/back edges, +x for left/right; the default for edges),
+//!   `vertical` (world +z) or a vector in the object frame. With the object frame's x pointing
+//!   away from the robot, a positive rotation about the front bottom edge tips the top forward
+//!   (positive pitch β).
+//! * `raise`: move along world +z by `dz_m` (negative lowers).
+//! * `hold`: keep the pose for `duration_s` (e.g. while the robot steps).
+//!
+//! Every step lasts `duration_s` > 0 and follows a minimum-jerk time profile (see
+//! [`crate::strategy::trajectory`]).
+
+use serde::Deserialize;
+use serde::de::{self, Deserializer, SeqAccess, Visitor};
+use std::fmt;
+
+/// A named feature of the bottom contact hull a rotation can pivot about.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum HullFeature {
+    /// The bottom edge farthest from the robot (+x).
+    FrontBottomEdge,
+    /// The bottom edge facing the robot (-x).
+    BackBottomEdge,
+    /// The bottom edge on the +y side.
+    LeftBottomEdge,
+    /// The bottom edge on the -y side.
+    RightBottomEdge,
+    /// The bottom corner at +x, +y.
+    LeftFrontCorner,
+    /// The bottom corner at +x, -y.
+    RightFrontCorner,
+    /// The bottom corner at -x, +y.
+    LeftBackCorner,
+    /// The bottom corner at -x, -y.
+    RightBackCorner,
+}
+
+impl HullFeature {
+    /// Whether this feature is an edge (and so has a direction of its own).
+    pub fn is_edge(self) -> bool {
+        matches!(
+            self,
+            HullFeature::FrontBottomEdge
+                | HullFeature::BackBottomEdge
+                | HullFeature::LeftBottomEdge
+                | HullFeature::RightBottomEdge
+        )
+    }
+}
+
+/// The axis of a rotation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum AxisSpec {
+    /// The direction of the edge rotated about.
+    Edge,
+    /// World +z.
+    Vertical,
+    /// A direction in the object frame (normalised when used; must not be zero).
+    Object([f64; 3]),
+}
+
+struct AxisVisitor;
+
+impl<'de> Visitor<'de> for AxisVisitor {
+    type Value = AxisSpec;
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("`edge`, `vertical` or a 3-vector [x, y, z] in the object frame")
+    }
+    fn visit_str<E: de::Error>(self, v: &str) -> Result<AxisSpec, E> {
+        match v {
+            "edge" => Ok(AxisSpec::Edge),
+            "vertical" => Ok(AxisSpec::Vertical),
+            other => Err(E::custom(format!(
+                "unknown axis `{other}`: expected `edge`, `vertical` or [x, y, z]"
+            ))),
+        }
+    }
+    fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<AxisSpec, A::Error> {
+        let mut v = [0.0; 3];
+        for (i, slot) in v.iter_mut().enumerate() {
+            *slot = seq
+                .next_element::<f64>()?
+                .ok_or_else(|| de::Error::invalid_length(i, &"3 numbers"))?;
+        }
+        if seq.next_element::<f64>()?.is_some() {
+            return Err(de::Error::invalid_length(4, &"3 numbers"));
+        }
+        let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+        if !n.is_finite() || n < 1e-9 {
+            return Err(de::Error::custom("axis vector must be finite and non-zero"));
+        }
+        Ok(AxisSpec::Object(v))
+    }
+}
+
+impl<'de> Deserialize<'de> for AxisSpec {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<AxisSpec, D::Error> {
+        d.deserialize_any(AxisVisitor)
+    }
+}
+
+/// A strictly positive, finite duration in seconds.
+#[derive(Clone, Copy, Debug, PartialEq, PartialOrd, Deserialize)]
+#[serde(try_from = "f64")]
+pub struct Seconds(f64);
+
+impl Seconds {
+    /// The duration, s.
+    pub fn get(self) -> f64 {
+        self.0
+    }
+}
+
+impl TryFrom<f64> for Seconds {
+    type Error = String;
+    fn try_from(v: f64) -> Result<Seconds, String> {
+        if v.is_finite() && v > 0.0 {
+            Ok(Seconds(v))
+        } else {
+            Err(format!("duration_s {v} must be positive and finite"))
+        }
+    }
+}
+
+/// A finite number (rejects .nan and .inf in YAML).
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
+#[serde(try_from = "f64")]
+pub struct Finite(f64);
+
+impl Finite {
+    /// The number.
+    pub fn get(self) -> f64 {
+        self.0
+    }
+}
+
+impl TryFrom<f64> for Finite {
+    type Error = String;
+    fn try_from(v: f64) -> Result<Finite, String> {
+        if v.is_finite() {
+            Ok(Finite(v))
+        } else {
+            Err(format!("{v} is not a finite number"))
+        }
+    }
+}
+
+/// The frame a translation is expressed in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum TranslateFrame {
+    /// Yaw-only frame of the object at the start of the step (default).
+    #[default]
+    Heading,
+    /// The world frame.
+    World,
+    /// The object frame at the start of the step.
+    Object,
+}
+
+/// A translation step.
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Translate {
+    /// Displacement, m, in `frame`.
+    pub by_m: [Finite; 3],
+    /// Frame of `by_m`.
+    #[serde(default)]
+    pub frame: TranslateFrame,
+    /// Duration, s.
+    pub duration_s: Seconds,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawRotate {
+    about: HullFeature,
+    #[serde(default)]
+    axis: Option<AxisSpec>,
+    angle_rad: Finite,
+    duration_s: Seconds,
+}
+
+/// A rotation step about a line through a feature of the bottom contact hull.
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
+#[serde(try_from = "RawRotate")]
+pub struct Rotate {
+    /// The hull feature the rotation axis passes through.
+    pub about: HullFeature,
+    /// The axis direction.
+    pub axis: AxisSpec,
+    /// Angle, rad, right-hand rule about the axis.
+    pub angle_rad: f64,
+    /// Duration, s.
+    pub duration_s: Seconds,
+}
+
+impl TryFrom<RawRotate> for Rotate {
+    type Error = String;
+    fn try_from(r: RawRotate) -> Result<Rotate, String> {
+        let axis = match (r.axis, r.about.is_edge()) {
+            (None, true) => AxisSpec::Edge,
+            (None, false) | (Some(AxisSpec::Edge), false) => {
+                return Err(format!(
+                    "a corner ({:?}) has no direction: give `axis: vertical` or [x, y, z]",
+                    r.about
+                ));
+            }
+            (Some(a), _) => a,
+        };
+        Ok(Rotate {
+            about: r.about,
+            axis,
+            angle_rad: r.angle_rad.get(),
+            duration_s: r.duration_s,
+        })
+    }
+}
+
+/// A vertical move.
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Raise {
+    /// Height change, m (negative lowers).
+    pub dz_m: Finite,
+    /// Duration, s.
+    pub duration_s: Seconds,
+}
+
+/// A pause.
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Hold {
+    /// Duration, s.
+    pub duration_s: Seconds,
+}
+
+/// One primitive of an object motion.
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Step {
+    /// Translate.
+    Translate(Translate),
+    /// Rotate about a hull edge or corner.
+    Rotate(Rotate),
+    /// Raise or lower.
+    Raise(Raise),
+    /// Hold still.
+    Hold(Hold),
+}
+
+impl Step {
+    /// Duration of the step, s.
+    pub fn duration_s(&self) -> f64 {
+        match self {
+            Step::Translate(t) => t.duration_s.get(),
+            Step::Rotate(r) => r.duration_s.get(),
+            Step::Raise(r) => r.duration_s.get(),
+            Step::Hold(h) => h.duration_s.get(),
+        }
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawMotion {
+    cycles: usize,
+    #[serde(with = "serde_yaml::with::singleton_map_recursive")]
+    steps: Vec<Step>,
+}
+
+/// The object motion r(t) of a strategy: `steps` repeated `cycles` times.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(try_from = "RawMotion")]
+pub struct MotionSpec {
+    /// Number of repetitions of `steps`, at least 1.
+    pub cycles: usize,
+    /// One cycle's steps, in order.
+    pub steps: Vec<Step>,
+}
+
+impl TryFrom<RawMotion> for MotionSpec {
+    type Error = String;
+    fn try_from(r: RawMotion) -> Result<MotionSpec, String> {
+        if r.cycles == 0 {
+            return Err("cycles must be at least 1".into());
+        }
+        if r.steps.is_empty() {
+            return Err("motion needs at least one step".into());
+        }
+        Ok(MotionSpec {
+            cycles: r.cycles,
+            steps: r.steps,
+        })
+    }
+}
+
+impl MotionSpec {
+    /// Total duration of all cycles, s.
+    pub fn duration_s(&self) -> f64 {
+        self.cycles as f64 * self.steps.iter().map(Step::duration_s).sum::<f64>()
+    }
+}

@@ -1,0 +1,225 @@
+//! Motion-error detector: object motion from the hands vs the target, and hand separation.
+
+use haul_behaviors::control::motion_error::{
+    MotionErrorDetector, MotionErrorError, MotionErrorParams, MotionEvent,
+};
+use haul_behaviors::robot_io::Side;
+use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
+
+fn hands_at_start() -> [Isometry3<f64>; 2] {
+    [
+        Isometry3::from_parts(
+            Translation3::new(0.45, 0.25, 0.8),
+            UnitQuaternion::from_euler_angles(-1.5, 0.0, 0.0),
+        ),
+        Isometry3::from_parts(
+            Translation3::new(0.45, -0.25, 0.8),
+            UnitQuaternion::from_euler_angles(1.5, 0.0, 0.0),
+        ),
+    ]
+}
+
+/// The object (and with it the hands) tilts about its front bottom edge at x = 0.7 m by `theta`.
+fn tilt(theta: f64) -> Isometry3<f64> {
+    let edge = Translation3::new(0.7, 0.0, 0.0);
+    edge * UnitQuaternion::from_euler_angles(0.0, theta, 0.0) * edge.inverse()
+}
+
+const PUSH: [Vector3<f64>; 2] = [Vector3::new(-20.0, 0.0, 0.0), Vector3::new(-20.0, 0.0, 0.0)];
+
+#[test]
+fn rigid_hands_following_the_plan_raise_nothing() {
+    let h0 = hands_at_start();
+    let mut det =
+        MotionErrorDetector::new(MotionErrorParams::default(), 0.0, &h0, [true, true]).unwrap();
+    let mut events = Vec::new();
+    for k in 1..=1000 {
+        let t = k as f64 * 0.001;
+        let d = tilt(0.2 * t);
+        let hands = [d * h0[0], d * h0[1]];
+        det.update(t, &hands, &PUSH, &d, &mut events).unwrap();
+        // Midpoint + slerp commute with the rigid motion: the estimate is the motion itself
+        // (rounding of a few quaternion products: 1e-12).
+        let est = det.estimated_motion().unwrap();
+        assert!((est.to_homogeneous() - d.to_homogeneous()).abs().max() < 1e-12);
+    }
+    assert!(events.is_empty(), "{events:?}");
+    assert!(det.last_error().0 < 1e-12 && det.last_error().1 < 1e-6);
+}
+
+#[test]
+fn a_blocked_object_raises_a_debounced_motion_error() {
+    // The plan tilts the object at 0.2 rad/s, but it hits an obstacle at t = 0.5 s and stays.
+    let h0 = hands_at_start();
+    let params = MotionErrorParams::default();
+    let mut det = MotionErrorDetector::new(params, 0.0, &h0, [true, true]).unwrap();
+    let mut events = Vec::new();
+    let dt = 0.001;
+    for k in 1..=2000 {
+        let t = k as f64 * dt;
+        let actual = tilt(0.2 * t.min(0.5));
+        let hands = [actual * h0[0], actual * h0[1]];
+        det.update(t, &hands, &PUSH, &tilt(0.2 * t), &mut events)
+            .unwrap();
+    }
+    assert_eq!(events.len(), 1, "{events:?}");
+    let MotionEvent::MotionError {
+        time_s,
+        angle_error_rad,
+        ..
+    } = events[0]
+    else {
+        panic!("{events:?}");
+    };
+    // The angle error 0.2 (t - 0.5) passes 0.05 rad at t = 0.75 s; the grasp point sits
+    // 0.8 m above and 0.25 m behind the edge, so the position error 0.84 m * angle passes 3 cm
+    // first, at angle 0.0357 rad, t = 0.679 s; then 50 ms of debounce.
+    let lever = (0.8_f64 * 0.8 + 0.25 * 0.25).sqrt();
+    let t_pos = 0.5 + 2.0 * (0.015 / lever).asin() / 0.2;
+    let want = t_pos + params.error_debounce_s;
+    // One control period of quantisation on each of onset and debounce.
+    assert!(
+        (time_s - want).abs() <= 2.0 * dt + 1e-9,
+        "{time_s} vs {want}"
+    );
+    assert!(angle_error_rad > 0.03 && angle_error_rad < 0.05);
+    assert!(det.motion_error_active());
+}
+
+#[test]
+fn hand_separation_with_hysteresis_and_debounce() {
+    let h0 = hands_at_start();
+    let params = MotionErrorParams::default(); // release < 5 N, contact > 10 N, 50 ms
+    let mut det = MotionErrorDetector::new(params, 0.0, &h0, [true, true]).unwrap();
+    let mut events = Vec::new();
+    let id = Isometry3::identity();
+    let dt = 0.001;
+    let mut t = 0.0;
+    let mut run = |det: &mut MotionErrorDetector, left_n: f64, ms: usize, ev: &mut Vec<_>| {
+        for _ in 0..ms {
+            t += dt;
+            let f = [Vector3::new(-left_n, 0.0, 0.0), PUSH[1]];
+            det.update(t, &h0, &f, &id, ev).unwrap();
+        }
+        t
+    };
+    // A 30 ms dip below 5 N is shorter than the debounce: nothing.
+    run(&mut det, 2.0, 30, &mut events);
+    run(&mut det, 20.0, 100, &mut events);
+    assert!(events.is_empty(), "{events:?}");
+    // 7 N is inside the hysteresis band: still in contact.
+    run(&mut det, 7.0, 200, &mut events);
+    assert!(events.is_empty());
+    // A lasting drop to 1 N separates the left hand after 50 ms.
+    let t_drop = run(&mut det, 1.0, 100, &mut events);
+    assert_eq!(events.len(), 1, "{events:?}");
+    match events[0] {
+        MotionEvent::HandSeparated {
+            time_s,
+            side,
+            force_n,
+        } => {
+            assert_eq!(side, Side::Left);
+            assert!((force_n - 1.0).abs() < 1e-12);
+            let onset = t_drop - 0.1 + dt;
+            assert!(
+                (time_s - (onset + 0.05)).abs() < 1e-9,
+                "{time_s} vs {onset}"
+            );
+        }
+        e => panic!("{e:?}"),
+    }
+    assert_eq!(det.in_contact(), [false, true]);
+    // Back to 7 N: inside the band, still separated; 15 N for 50 ms: contact again.
+    run(&mut det, 7.0, 100, &mut events);
+    assert_eq!(events.len(), 1);
+    run(&mut det, 15.0, 100, &mut events);
+    assert_eq!(events.len(), 2);
+    assert!(matches!(
+        events[1],
+        MotionEvent::HandContact {
+            side: Side::Left,
+            ..
+        }
+    ));
+    assert_eq!(det.in_contact(), [true, true]);
+}
+
+#[test]
+fn estimate_stays_continuous_when_a_hand_leaves() {
+    // After the left hand separates the estimate comes from the right hand alone, re-based so it
+    // does not jump, and keeps following the object.
+    let h0 = hands_at_start();
+    let mut det =
+        MotionErrorDetector::new(MotionErrorParams::default(), 0.0, &h0, [true, true]).unwrap();
+    let mut events = Vec::new();
+    let mut errors = Vec::new();
+    let mut switch = None;
+    for k in 1..=600 {
+        let t = k as f64 * 0.001;
+        let d = tilt(0.1 * t);
+        // The left hand drifts away (slips) from t = 0.2 s, reading no force.
+        let mut hands = [d * h0[0], d * h0[1]];
+        let mut f = PUSH;
+        if t > 0.2 {
+            hands[0] = Translation3::new(-0.5 * (t - 0.2), 0.0, 0.0) * hands[0];
+            f[0] = Vector3::zeros();
+        }
+        let before = events.len();
+        det.update(t, &hands, &f, &d, &mut events).unwrap();
+        if events.len() > before {
+            switch = Some(errors.len());
+        }
+        errors.push(det.last_error().0);
+    }
+    assert!(matches!(
+        events[..],
+        [MotionEvent::HandSeparated {
+            side: Side::Left,
+            ..
+        }]
+    ));
+    let s = switch.unwrap();
+    // Until the separation is declared (51 ms after the slip begins) the midpoint estimate is
+    // off by half the slipping hand's drift, 0.5 * 0.5 m/s * 0.051 s = 12.75 mm.
+    // One control period of timing quantisation is worth 0.5 * 0.5 m/s * 1 ms = 0.25 mm.
+    assert!(
+        (errors[s - 1] - 0.5 * 0.5 * 0.051).abs() < 2.6e-4,
+        "{}",
+        errors[s - 1]
+    );
+    // At the switch to the right hand alone the estimate is re-based: no jump (without the
+    // re-base it would jump by the offset from the midpoint to the right hand, 0.25 m). One
+    // period of slip adds at most 0.25 mm.
+    assert!(
+        (errors[s] - errors[s - 1]).abs() < 3e-4,
+        "{} -> {}",
+        errors[s - 1],
+        errors[s]
+    );
+    // Afterwards the left hand's further slip no longer enters: the frozen offset is only carried
+    // along by the object's 0.035 rad of further rotation, which moves a 12.75 mm offset by
+    // less than 0.035 * 12.75 mm = 0.45 mm.
+    let last = *errors.last().unwrap();
+    assert!((last - errors[s]).abs() < 4.5e-4, "{} -> {last}", errors[s]);
+}
+
+#[test]
+fn bad_inputs_are_errors() {
+    let h0 = hands_at_start();
+    let bad = MotionErrorParams {
+        contact_force_n: 1.0,
+        ..MotionErrorParams::default()
+    };
+    assert!(matches!(
+        MotionErrorDetector::new(bad, 0.0, &h0, [true, true]),
+        Err(MotionErrorError::BadParameter { .. })
+    ));
+    let mut det =
+        MotionErrorDetector::new(MotionErrorParams::default(), 1.0, &h0, [true, true]).unwrap();
+    let mut ev = Vec::new();
+    assert!(matches!(
+        det.update(0.5, &h0, &PUSH, &Isometry3::identity(), &mut ev),
+        Err(MotionErrorError::TimeWentBackwards { .. })
+    ));
+}

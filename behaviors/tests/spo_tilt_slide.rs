@@ -1,0 +1,165 @@
+//! Object Tilt / Slide Detection on synthetic signals shaped like Fig. 11.
+
+use haul_behaviors::spo::{
+    TiltSlideConfig, TiltSlideDetector, TiltSlideThresholds, TiltSlideVerdict,
+};
+use haul_behaviors::strategy::StrategySet;
+use std::path::Path;
+
+fn set() -> StrategySet {
+    StrategySet::load_dir(Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../trees/strategies"
+    )))
+    .unwrap()
+}
+
+/// Seeded uniform noise in [-a, a] (xorshift64*).
+struct Noise(u64);
+impl Noise {
+    fn next(&mut self, a: f64) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        let u = (self.0.wrapping_mul(0x2545F4914F6CDD1D) >> 11) as f64 / (1u64 << 53) as f64;
+        a * (2.0 * u - 1.0)
+    }
+}
+
+const DT: f64 = 0.01; // tree tick, s
+const V_PUSH: f64 = 0.05; // quasi-static hand push speed, m/s
+const THETA_TH: f64 = 0.175; // paper Sec. III-D 3
+const X_MRG: f64 = 0.025; // paper Sec. III-D 3
+/// Encoder + IMU noise on the hand pose, amplitude (m, rad): well under the 0.4 mrad the
+/// detector's module doc allows.
+const NOISE: f64 = 2e-4;
+
+fn thresholds(h: f64) -> TiltSlideThresholds {
+    // The corrected eq. (20): the slide threshold sits the margin above the tilt line θ_th h.
+    TiltSlideThresholds {
+        x_h_th_m: THETA_TH * h + X_MRG,
+        theta_h_th_rad: THETA_TH,
+        grasp_height_m: h,
+    }
+}
+
+/// Runs the detector over `t` in [0, t_end) with signals `f(t) -> (x_h, θ_h)` plus noise.
+fn run(h_for_thresholds: f64, t_end: f64, f: impl Fn(f64) -> (f64, f64)) -> TiltSlideVerdict {
+    let mut d = TiltSlideDetector::new(
+        &set(),
+        TiltSlideConfig::default(),
+        thresholds(h_for_thresholds),
+    )
+    .unwrap();
+    let mut noise = Noise(3);
+    let n = (t_end / DT).round() as usize;
+    for i in 0..n {
+        let t = i as f64 * DT;
+        let (x, th) = f(t);
+        if let Some(v) = d
+            .update(t, 0.30 + x + noise.next(NOISE), th + noise.next(NOISE))
+            .unwrap()
+        {
+            return v.clone();
+        }
+    }
+    d.end_of_probe(t_end).clone()
+}
+
+/// A tilt about the front edge starting at `t_e`: θ = (v/h)(t - t_e), x_h = h θ (eq. 18).
+fn tilting(h: f64, t_e: f64, v: f64) -> impl Fn(f64) -> (f64, f64) {
+    move |t| {
+        let th = (v / h) * (t - t_e).max(0.0);
+        (h * th, th)
+    }
+}
+
+#[test]
+fn pc_case_tilts() {
+    let (h, t_e) = (0.4, 1.503);
+    let v = run(h, 5.0, tilting(h, t_e, V_PUSH));
+    assert_eq!(v.verdict, "tilt");
+    assert_eq!(v.strategy.as_deref(), Some("pivot"));
+    assert!(v.by_rate);
+    let latency = v.time_s - t_e;
+    println!(
+        "pc case: onset {t_e} s, verdict {:.3} s, latency {latency:.3} s, theta {:.4} rad",
+        v.time_s, v.theta_h_rad
+    );
+    // Bound: one 0.1 s window plus one tick (module doc); the 0.2 s of issue 4 a fortiori.
+    assert!(
+        latency > 0.0 && latency <= 0.1 + DT + 1e-9,
+        "latency {latency}"
+    );
+}
+
+#[test]
+fn tall_cupboard_grasped_high_tilts_and_the_height_term_matters() {
+    // h = 1.2 m: a tilting object's hands move forward at 0.05 m/s while θ̇ is only
+    // 0.042 rad/s. With the slide rate threshold scaled by h this is "tilt"...
+    let (h, t_e) = (1.2, 0.755);
+    let v = run(h, 5.0, tilting(h, t_e, V_PUSH));
+    assert_eq!(v.verdict, "tilt");
+    assert!(v.time_s - t_e <= 0.2, "latency {}", v.time_s - t_e);
+    // ...while a detector told the grasp is at 1 cm (ẋ_th = 0.0052 m/s) calls it "slide" during
+    // the window's ramp-up, before θ̇ passes β̇_th: the failure the scaling prevents.
+    let wrong = run(0.01, 5.0, tilting(h, t_e, V_PUSH));
+    assert_eq!(wrong.verdict, "slide");
+}
+
+#[test]
+fn drawer_slides() {
+    let t_e = 0.807;
+    let v = run(0.25, 5.0, |t| (V_PUSH * (t - t_e).max(0.0), 0.0));
+    assert_eq!(v.verdict, "slide");
+    assert_eq!(v.strategy.as_deref(), Some("push"));
+    let latency = v.time_s - t_e;
+    println!(
+        "drawer: onset {t_e} s, verdict {:.3} s, latency {latency:.3} s",
+        v.time_s
+    );
+    assert!(
+        latency > 0.0 && latency <= 0.1 + DT + 1e-9,
+        "latency {latency}"
+    );
+}
+
+#[test]
+fn an_object_that_does_not_move_is_still() {
+    let v = run(0.4, 3.0, |_| (0.0, 0.0));
+    assert_eq!(v.verdict, "still");
+    assert!(v.strategy.is_none());
+    assert!((v.time_s - 3.0).abs() < 1e-12);
+}
+
+#[test]
+fn slow_creeping_tilt_is_caught_by_the_paper_thresholds() {
+    // 0.01 rad/s is below β̇_th = 0.02 rad/s, so the rate patterns never fire; the
+    // displacement pattern (Sec. III-B 3) does when θ_h passes θ_th, 17.5 s after the onset.
+    let (h, t_e) = (0.4, 1.0);
+    let v = run(h, 30.0, tilting(h, t_e, 0.01 * h));
+    assert_eq!(v.verdict, "tilt");
+    assert!(v.by_displacement && !v.by_rate);
+    let t_cross = t_e + THETA_TH / 0.01;
+    // Noise of 2e-4 rad at 0.01 rad/s shifts the crossing by at most 0.02 s, plus one tick.
+    assert!(
+        (v.time_s - t_cross).abs() <= 0.02 + DT + 1e-9,
+        "{} vs {t_cross}",
+        v.time_s
+    );
+}
+
+#[test]
+fn bad_samples_are_errors() {
+    let mut d =
+        TiltSlideDetector::new(&set(), TiltSlideConfig::default(), thresholds(0.4)).unwrap();
+    d.update(0.0, 0.3, 0.0).unwrap();
+    assert!(d.update(-0.1, 0.3, 0.0).is_err());
+    let e = d.update(0.1, f64::INFINITY, 0.0).expect_err("inf");
+    assert!(e.message.contains("x_h"), "{e}");
+    let bad = TiltSlideThresholds {
+        grasp_height_m: 0.0,
+        ..thresholds(0.4)
+    };
+    assert!(TiltSlideDetector::new(&set(), TiltSlideConfig::default(), bad).is_err());
+}

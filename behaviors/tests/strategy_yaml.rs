@@ -1,0 +1,158 @@
+//! Strategy YAML: the shipped files load, and bad files give located errors.
+
+use haul_behaviors::strategy::{
+    AxisSpec, Entry, GraspRule, HullFeature, Step, Strategy, StrategySet, Value,
+};
+use std::path::Path;
+
+fn dir() -> &'static Path {
+    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../trees/strategies"))
+}
+
+#[test]
+fn shipped_strategies_load_in_paper_priority_order() {
+    let set = StrategySet::load_dir(dir()).expect("trees/strategies loads");
+    let names: Vec<&str> = set
+        .in_priority_order()
+        .iter()
+        .map(|s| s.name.as_str())
+        .collect();
+    assert_eq!(names, ["lift", "push", "pivot", "tumble"]);
+    assert_eq!(set.get("lift").unwrap().grasp, GraspRule::NearestCentre);
+    assert_eq!(set.get("push").unwrap().grasp, GraspRule::Lowest);
+    assert_eq!(set.get("pivot").unwrap().grasp, GraspRule::Highest);
+    assert_eq!(set.for_verdict("tilt_slide", "slide").unwrap().name, "push");
+    assert_eq!(set.for_verdict("tilt_slide", "tilt").unwrap().name, "pivot");
+    assert_eq!(
+        set.for_verdict("leaving_floor", "lifted").unwrap().name,
+        "lift"
+    );
+    assert!(set.get("tumble").unwrap().key_motion.is_none());
+    // Table I, push: (x_dot_th, *, 0, 0, 0, *).
+    let push = set.get("push").unwrap().key_motion.clone().unwrap();
+    let v = push.rate.unwrap().v;
+    assert_eq!(v[0], Entry::Greater(Value::Param("xdot_th".into())));
+    assert_eq!(v[1], Entry::DontCare);
+    assert_eq!(v[2], Entry::Equal(Value::Number(0.0)));
+    assert_eq!(v[5], Entry::DontCare);
+    // Tumble is a single 90 degree rotation over the front bottom edge.
+    let tumble = set.get("tumble").unwrap();
+    match tumble.motion.steps[0] {
+        Step::Rotate(r) => {
+            assert_eq!(r.about, HullFeature::FrontBottomEdge);
+            assert_eq!(r.axis, AxisSpec::Edge);
+            assert!((r.angle_rad - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+        }
+        other => panic!("expected a rotation, got {other:?}"),
+    }
+}
+
+const GOOD: &str = "name: t
+priority: 5
+grasp: { named: high }
+key_motion:
+  probe: p
+  verdict: moved
+  rate: { v: [\">0.01\", \"*\", 0, \"<$lim\", \"$b\", \"*\"], epsilon: 0.1 }
+motion:
+  cycles: 2
+  steps:
+    - translate: { by_m: [0.05, 0, 0], frame: world, duration_s: 1.0 }
+    - rotate: { about: left_back_corner, axis: [0, 0, 1], angle_rad: 0.1, duration_s: 1.0 }
+    - raise: { dz_m: -0.01, duration_s: 0.5 }
+    - hold: { duration_s: 0.5 }
+";
+
+#[test]
+fn every_entry_form_and_primitive_parses() {
+    let s = Strategy::from_yaml_str(GOOD, "good.yaml").expect("parses");
+    assert_eq!(s.grasp, GraspRule::Named("high".into()));
+    let v = s.key_motion.unwrap().rate.unwrap().v;
+    assert_eq!(v[0], Entry::Greater(Value::Number(0.01)));
+    assert_eq!(v[3], Entry::Less(Value::Param("lim".into())));
+    assert_eq!(v[4], Entry::Equal(Value::Param("b".into())));
+    assert_eq!(s.motion.cycles, 2);
+    assert_eq!(s.motion.steps.len(), 4);
+    assert!((s.motion.duration_s() - 6.0).abs() < 1e-12);
+}
+
+/// Replaces the first occurrence of `from` in GOOD, parses, and returns the error.
+fn error_of(from: &str, to: &str) -> haul_behaviors::strategy::StrategyError {
+    assert!(GOOD.contains(from), "test set-up: `{from}` not in GOOD");
+    let src = GOOD.replacen(from, to, 1);
+    Strategy::from_yaml_str(&src, "bad.yaml").expect_err("must fail")
+}
+
+#[test]
+fn bad_entry_is_located() {
+    let e = error_of("\">0.01\"", "\">abc\"");
+    assert_eq!(e.line_column.map(|l| l.0), Some(7), "{e}");
+    assert!(e.to_string().starts_with("bad.yaml:7:"), "{e}");
+    assert!(e.message.contains("abc"), "{e}");
+}
+
+#[test]
+fn unknown_primitive_is_located() {
+    let e = error_of("- hold:", "- wobble:");
+    assert_eq!(e.line_column.map(|l| l.0), Some(14), "{e}");
+    assert!(e.message.contains("wobble"), "{e}");
+}
+
+#[test]
+fn corner_without_axis_is_rejected_with_location() {
+    let e = error_of("axis: [0, 0, 1], ", "");
+    assert_eq!(e.line_column.map(|l| l.0), Some(12), "{e}");
+    assert!(e.message.contains("corner"), "{e}");
+}
+
+#[test]
+fn unknown_hull_feature_is_located() {
+    let e = error_of("left_back_corner", "middle_corner");
+    assert_eq!(e.line_column.map(|l| l.0), Some(12), "{e}");
+    assert!(e.message.contains("middle_corner"), "{e}");
+}
+
+#[test]
+fn non_positive_duration_and_zero_cycles_are_rejected() {
+    let e = error_of(
+        "duration_s: 0.5 }\n    - hold",
+        "duration_s: -0.5 }\n    - hold",
+    );
+    assert_eq!(e.line_column.map(|l| l.0), Some(13), "{e}");
+    assert!(e.message.contains("duration_s"), "{e}");
+    let e = error_of("cycles: 2", "cycles: 0");
+    assert!(e.message.contains("cycles"), "{e}");
+    assert!(e.line_column.is_some(), "{e}");
+}
+
+#[test]
+fn equality_without_epsilon_is_rejected() {
+    let e = error_of(", epsilon: 0.1", "");
+    // A check across the fields of a mapping is located where serde_yaml reports it: at the
+    // enclosing `key_motion` mapping (line 5), not at the pattern itself (line 7).
+    assert_eq!(e.line_column.map(|l| l.0), Some(5), "{e}");
+    assert!(e.message.contains("epsilon"), "{e}");
+}
+
+#[test]
+fn unknown_field_and_wrong_arity_are_located() {
+    let e = error_of("priority: 5", "priority: 5\nspeed: 3");
+    assert_eq!(e.line_column.map(|l| l.0), Some(3), "{e}");
+    let e = error_of("[0.05, 0, 0]", "[0.05, 0]");
+    assert_eq!(e.line_column.map(|l| l.0), Some(11), "{e}");
+}
+
+#[test]
+fn duplicate_priority_is_rejected() {
+    let a = Strategy::from_yaml_str(GOOD, "a.yaml").unwrap();
+    let mut b = a.clone();
+    b.name = "other".into();
+    let e = StrategySet::new(vec![a, b]).expect_err("same priority");
+    assert!(e.message.contains("priority 5"), "{e}");
+}
+
+#[test]
+fn missing_file_is_an_error_not_a_panic() {
+    let e = Strategy::from_file(Path::new("/nonexistent/x.yaml")).expect_err("no file");
+    assert!(e.to_string().contains("/nonexistent/x.yaml"), "{e}");
+}

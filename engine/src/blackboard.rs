@@ -1,0 +1,105 @@
+//! The blackboard: typed slots resolved at load time.
+//!
+//! Every `{key}` of every scope (main tree and each subtree instance) is resolved to a
+//! [`SlotId`] when the tree is built; remapped subtree ports share their parent's slot. Ticks index
+//! slots directly: no string lookup happens while a tree runs.
+
+use std::rc::Rc;
+
+use crate::value::{PortType, Value};
+
+/// Index of a blackboard slot.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct SlotId(pub u32);
+
+/// The values of one tree instance, with each slot's scoped name and declared type.
+#[derive(Clone, Debug, Default)]
+pub struct Blackboard {
+    values: Vec<Option<Value>>,
+    names: Vec<Rc<str>>,
+    types: Vec<PortType>,
+}
+
+impl Blackboard {
+    /// Adds a slot; `name` is scoped (`key` in the main tree, `path/of/subtree/key` inside a
+    /// subtree instance).
+    pub(crate) fn add_slot(&mut self, name: Rc<str>, ty: PortType, init: Option<Value>) -> SlotId {
+        self.values.push(init);
+        self.names.push(name);
+        self.types.push(ty);
+        SlotId((self.values.len() - 1) as u32)
+    }
+
+    pub(crate) fn set_type(&mut self, slot: SlotId, ty: PortType) {
+        self.types[slot.0 as usize] = ty;
+    }
+
+    pub(crate) fn set_initial(&mut self, slot: SlotId, v: Value) {
+        self.values[slot.0 as usize] = Some(v);
+    }
+
+    /// Number of slots.
+    pub fn len(&self) -> usize {
+        self.values.len()
+    }
+
+    /// True if there are no slots.
+    pub fn is_empty(&self) -> bool {
+        self.values.is_empty()
+    }
+
+    /// The value in a slot, if it has been written.
+    pub fn get(&self, slot: SlotId) -> Option<&Value> {
+        self.values.get(slot.0 as usize).and_then(Option::as_ref)
+    }
+
+    /// Scoped name of a slot.
+    pub fn name(&self, slot: SlotId) -> &str {
+        self.names.get(slot.0 as usize).map_or("?", |n| n)
+    }
+
+    pub(crate) fn name_rc(&self, slot: SlotId) -> Rc<str> {
+        self.names[slot.0 as usize].clone()
+    }
+
+    /// Declared type of a slot.
+    pub fn slot_type(&self, slot: SlotId) -> PortType {
+        self.types[slot.0 as usize]
+    }
+
+    /// Looks a slot up by scoped name (for runners and tests; never used while ticking).
+    pub fn slot_by_name(&self, name: &str) -> Option<SlotId> {
+        self.names
+            .iter()
+            .position(|n| &**n == name)
+            .map(|i| SlotId(i as u32))
+    }
+
+    /// The value of the main-tree key `name`, if that key exists and was written.
+    pub fn get_by_name(&self, name: &str) -> Option<&Value> {
+        self.slot_by_name(name).and_then(|s| self.get(s))
+    }
+
+    /// Stores a value after checking it against the slot's type (errors name the key).
+    pub(crate) fn store(&mut self, slot: SlotId, v: Value) -> Result<(), String> {
+        let i = slot.0 as usize;
+        if !self.types[i].admits(&v) {
+            return Err(format!(
+                "blackboard key `{}` is {} but a {} was written",
+                self.names[i],
+                self.types[i].name(),
+                v.port_type().name()
+            ));
+        }
+        self.values[i] = Some(v);
+        Ok(())
+    }
+
+    /// All slots as `(name, value)`, in creation order (for summaries and tests).
+    pub fn entries(&self) -> impl Iterator<Item = (&str, Option<&Value>)> {
+        self.names
+            .iter()
+            .zip(&self.values)
+            .map(|(n, v)| (&**n, v.as_ref()))
+    }
+}

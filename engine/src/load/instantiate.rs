@@ -1,0 +1,459 @@
+//! From checked definitions to a runnable [`Tree`]: subtree instances expanded, every `{key}`
+//! resolved to a blackboard slot through its scope, and the blackboard flow checked (types
+//! agree between writers and readers; nothing is read that nobody writes).
+
+use std::collections::{HashMap, HashSet};
+use std::rc::Rc;
+
+use super::compile::{DNode, DPort, PortVal, What};
+use super::diag::{Diags, Loc};
+use super::literal::KeyRef;
+use crate::blackboard::{Blackboard, SlotId};
+use crate::leaf::Leaf;
+use crate::names::closest;
+use crate::ports::{Binding, PortDir, PortIndex};
+use crate::registry::Registry;
+use crate::status::Status;
+use crate::trace::TraceBuffer;
+use crate::tree::{CmpOp, Kind, Node, NodeMeta, Tree};
+use crate::value::{PortType, Value};
+
+/// Most nodes in one instantiated tree (subtrees expanded).
+pub(crate) const MAX_NODES: usize = 100_000;
+/// Deepest instantiated tree (ticking recurses once per level).
+pub(crate) const MAX_TREE_DEPTH: u32 = 400;
+
+#[derive(Default)]
+struct Usage {
+    writers: Vec<(PortType, Loc, Option<Value>)>,
+    readers: Vec<(PortType, Loc)>,
+}
+
+struct Scope {
+    prefix: String,
+    keys: HashMap<String, SlotId>,
+    used: HashSet<String>,
+}
+
+pub(crate) struct Instantiator<'a, C> {
+    pub(crate) registry: &'a Registry<C>,
+    pub(crate) defs: &'a HashMap<String, DNode>,
+    pub(crate) diags: &'a mut Diags,
+    nodes: Vec<Node>,
+    meta: Vec<NodeMeta>,
+    children: Vec<Vec<u32>>,
+    leaves: Vec<Box<dyn Leaf<C>>>,
+    leaf_bindings: Vec<Box<[Binding]>>,
+    bb: Blackboard,
+    usage: Vec<Usage>,
+    scopes: Vec<Scope>,
+    too_big: bool,
+}
+
+impl<'a, C: 'static> Instantiator<'a, C> {
+    pub(crate) fn new(
+        registry: &'a Registry<C>,
+        defs: &'a HashMap<String, DNode>,
+        diags: &'a mut Diags,
+    ) -> Self {
+        Instantiator {
+            registry,
+            defs,
+            diags,
+            nodes: vec![],
+            meta: vec![],
+            children: vec![],
+            leaves: vec![],
+            leaf_bindings: vec![],
+            bb: Blackboard::default(),
+            usage: vec![],
+            scopes: vec![Scope {
+                prefix: String::new(),
+                keys: HashMap::new(),
+                used: HashSet::new(),
+            }],
+            too_big: false,
+        }
+    }
+
+    fn slot(&mut self, scope: usize, key: &str) -> SlotId {
+        self.scopes[scope].used.insert(key.to_string());
+        if let Some(s) = self.scopes[scope].keys.get(key) {
+            return *s;
+        }
+        let prefix = &self.scopes[scope].prefix;
+        let name: Rc<str> = if prefix.is_empty() {
+            Rc::from(key)
+        } else {
+            Rc::from(format!("{prefix}/{key}"))
+        };
+        let s = self.bb.add_slot(name, PortType::Any, None);
+        self.usage.push(Usage::default());
+        self.scopes[scope].keys.insert(key.to_string(), s);
+        s
+    }
+
+    fn resolve(&mut self, scope: usize, r: &KeyRef) -> SlotId {
+        self.slot(if r.root { 0 } else { scope }, &r.key)
+    }
+
+    /// Sets the main tree's initial blackboard values.
+    pub(crate) fn initial(&mut self, key: &str, v: Value, at: Loc) {
+        let s = self.slot(0, key);
+        self.scopes[0].used.remove(key);
+        self.usage[s.0 as usize]
+            .writers
+            .push((v.port_type(), at, Some(v.clone())));
+        self.bb.set_initial(s, v);
+    }
+
+    fn bind(&mut self, scope: usize, p: &DPort, literal_written: Option<&Value>) -> Binding {
+        match &p.val {
+            PortVal::Literal(v) => Binding::Literal(v.clone()),
+            PortVal::Ref(r) => {
+                let s = self.resolve(scope, r);
+                let u = &mut self.usage[s.0 as usize];
+                if matches!(p.dir, PortDir::In | PortDir::InOut) {
+                    u.readers.push((p.ty, p.loc.clone()));
+                }
+                if matches!(p.dir, PortDir::Out | PortDir::InOut) {
+                    u.writers
+                        .push((p.ty, p.loc.clone(), literal_written.cloned()));
+                }
+                Binding::Slot(s)
+            }
+        }
+    }
+
+    /// Instantiates `d` in `scope`; returns its node index.
+    pub(crate) fn build(&mut self, d: &DNode, scope: usize, path: Rc<str>, depth: u32) -> u32 {
+        let id = self.nodes.len() as u32;
+        self.nodes.push(Node::new(Kind::AlwaysFailure));
+        self.children.push(Vec::new());
+        self.meta.push(NodeMeta {
+            type_name: d.type_name.clone(),
+            name: d.name.clone(),
+            path: path.clone(),
+            depth,
+            loc: d.loc.clone(),
+        });
+        if self.nodes.len() > MAX_NODES {
+            if !self.too_big {
+                self.too_big = true;
+                self.diags.err(
+                    &d.loc,
+                    format!("the tree has more than {MAX_NODES} nodes once subtrees are expanded"),
+                    None,
+                );
+            }
+            return id;
+        }
+        if depth > MAX_TREE_DEPTH {
+            self.diags.err(
+                &d.loc,
+                format!(
+                    "the tree is deeper than {MAX_TREE_DEPTH} levels once subtrees are expanded"
+                ),
+                None,
+            );
+            return id;
+        }
+        let kind = match &d.what {
+            What::Invalid => Kind::AlwaysFailure,
+            What::SubTree { tree, remap, .. } => {
+                let Some(def) = self.defs.get(tree) else {
+                    return id;
+                };
+                let inner = self.scopes.len();
+                self.scopes.push(Scope {
+                    prefix: path.to_string(),
+                    keys: HashMap::new(),
+                    used: HashSet::new(),
+                });
+                for (k, v, at) in remap {
+                    match v {
+                        PortVal::Ref(r) => {
+                            let s = self.resolve(scope, r);
+                            self.scopes[inner].keys.insert(k.clone(), s);
+                        }
+                        PortVal::Literal(x) => {
+                            let s = self.slot(inner, k);
+                            self.scopes[inner].used.remove(k);
+                            self.usage[s.0 as usize].writers.push((
+                                x.port_type(),
+                                at.clone(),
+                                Some(x.clone()),
+                            ));
+                            self.bb.set_initial(s, x.clone());
+                        }
+                    }
+                }
+                let seg = def.name.clone().unwrap_or_else(|| def.type_name.clone());
+                let child = self.build(def, inner, Rc::from(format!("{path}/{seg}")), depth + 1);
+                self.children[id as usize].push(child);
+                for (k, _, at) in remap {
+                    if !self.scopes[inner].used.contains(k) {
+                        let used: Vec<String> = self.scopes[inner].used.iter().cloned().collect();
+                        let hint = closest(k, used.iter().map(String::as_str))
+                            .map(|c| format!("did you mean `{c}`?"));
+                        self.diags.err(at, format!("subtree `{tree}` has no port `{k}`: no node in it uses the key `{{{k}}}`"), hint);
+                    }
+                }
+                Kind::SubTree
+            }
+            What::Builtin(b) => {
+                let written = if b.name == "set" {
+                    match &d.ports.get(1).map(|p| &p.val) {
+                        Some(PortVal::Literal(v)) => Some(v.clone()),
+                        _ => None,
+                    }
+                } else {
+                    None
+                };
+                let binds: Vec<Binding> = d
+                    .ports
+                    .iter()
+                    .map(|p| self.bind(scope, p, written.as_ref()))
+                    .collect();
+                self.builtin_kind(b.name, d, binds)
+            }
+            What::Leaf(i) => {
+                let (spec, factory) = &self.registry.entries[*i];
+                if d.ports.len() != spec.ports.len() {
+                    Kind::AlwaysFailure
+                } else {
+                    let binds: Vec<Binding> =
+                        d.ports.iter().map(|p| self.bind(scope, p, None)).collect();
+                    match factory(&PortIndex {
+                        node_type: spec.name,
+                        specs: &spec.ports,
+                    }) {
+                        Ok(leaf) => {
+                            self.leaves.push(leaf);
+                            self.leaf_bindings.push(binds.into_boxed_slice());
+                            Kind::Leaf {
+                                index: (self.leaves.len() - 1) as u32,
+                            }
+                        }
+                        Err(e) => {
+                            self.diags.err(
+                                &d.loc,
+                                format!("leaf `{}` could not be built: {e}", spec.name),
+                                None,
+                            );
+                            Kind::AlwaysFailure
+                        }
+                    }
+                }
+            }
+        };
+        let n = &mut self.nodes[id as usize];
+        n.kind = kind;
+        if matches!(
+            n.kind,
+            Kind::Switch { .. } | Kind::ReactiveSequence | Kind::ReactiveFallback
+        ) {
+            n.cursor = -1;
+        }
+        // Children, with unique path segments among siblings.
+        let segs: Vec<Rc<str>> = d
+            .children
+            .iter()
+            .map(|c| c.name.clone().unwrap_or_else(|| c.type_name.clone()))
+            .collect();
+        for (i, c) in d.children.iter().enumerate() {
+            let seg = if segs.iter().filter(|s| **s == segs[i]).count() > 1 {
+                format!("{}[{i}]", segs[i])
+            } else {
+                segs[i].to_string()
+            };
+            let cid = self.build(c, scope, Rc::from(format!("{path}/{seg}")), depth + 1);
+            self.children[id as usize].push(cid);
+        }
+        id
+    }
+
+    fn builtin_kind(&mut self, name: &str, d: &DNode, b: Vec<Binding>) -> Kind {
+        let lit = |i: usize| match b.get(i) {
+            Some(Binding::Literal(v)) => Some(v.clone()),
+            _ => None,
+        };
+        let int = |i: usize| match lit(i) {
+            Some(Value::Int(x)) => x,
+            _ => 0,
+        };
+        let at = |i: usize| b.get(i).cloned().unwrap_or(Binding::Literal(Value::Int(0)));
+        match name {
+            "sequence" => Kind::Sequence,
+            "sequence_with_memory" => Kind::SequenceWithMemory,
+            "reactive_sequence" => Kind::ReactiveSequence,
+            "fallback" => Kind::Fallback,
+            "reactive_fallback" => Kind::ReactiveFallback,
+            "parallel" => Kind::Parallel {
+                success: int(0),
+                failure: int(1),
+            },
+            "if_then_else" => Kind::IfThenElse,
+            "while_do_else" => Kind::WhileDoElse,
+            "switch" => {
+                let cases: Box<[Value]> = match lit(1) {
+                    Some(Value::List(l)) => l.iter().cloned().collect(),
+                    _ => Box::new([]),
+                };
+                Kind::Switch { var: at(0), cases }
+            }
+            "inverter" => Kind::Inverter,
+            "force_success" => Kind::ForceSuccess,
+            "force_failure" => Kind::ForceFailure,
+            "retry" => Kind::Retry { attempts: at(0) },
+            "repeat" => Kind::Repeat { cycles: at(0) },
+            "timeout" => Kind::Timeout { seconds: at(0) },
+            "delay" => Kind::Delay { seconds: at(0) },
+            "run_once" => match lit(0) {
+                Some(Value::Bool(then_skip)) => Kind::RunOnce { then_skip },
+                _ => {
+                    self.diags
+                        .err(&d.loc, "run_once `then_skip` must be a literal bool", None);
+                    Kind::AlwaysFailure
+                }
+            },
+            "keep_running_until_failure" => Kind::KeepRunningUntilFailure,
+            "always_success" => Kind::AlwaysSuccess,
+            "always_failure" => Kind::AlwaysFailure,
+            "scripted" => {
+                let statuses: Box<[Status]> = match lit(0) {
+                    Some(Value::List(l)) => l
+                        .iter()
+                        .filter_map(|v| match v {
+                            Value::Str(s) => Status::from_name(s),
+                            _ => None,
+                        })
+                        .collect(),
+                    _ => Box::new([]),
+                };
+                Kind::Scripted { statuses }
+            }
+            "set" => match at(0) {
+                Binding::Slot(key) => Kind::Set { key, value: at(1) },
+                Binding::Literal(_) => Kind::AlwaysFailure,
+            },
+            "check" => {
+                let op = match lit(1) {
+                    Some(Value::Str(s)) => match &*s {
+                        "!=" => CmpOp::Ne,
+                        "<" => CmpOp::Lt,
+                        "<=" => CmpOp::Le,
+                        ">" => CmpOp::Gt,
+                        ">=" => CmpOp::Ge,
+                        _ => CmpOp::Eq,
+                    },
+                    _ => CmpOp::Eq,
+                };
+                Kind::Check {
+                    key: at(0),
+                    op,
+                    value: lit(2).unwrap_or(Value::Bool(false)),
+                }
+            }
+            "wait" => Kind::Wait { seconds: at(0) },
+            _ => Kind::AlwaysFailure,
+        }
+    }
+
+    /// Checks the blackboard flow and, if nothing was reported, returns the tree.
+    pub(crate) fn finish(mut self) -> Option<Tree<C>> {
+        for (i, u) in self.usage.iter().enumerate() {
+            let slot = SlotId(i as u32);
+            let name = self.bb.name(slot).to_string();
+            let typed: Vec<&(PortType, Loc, Option<Value>)> =
+                u.writers.iter().filter(|w| w.0 != PortType::Any).collect();
+            if let Some(first) = typed.first() {
+                for w in &typed[1..] {
+                    if !(first.0.accepts(&w.0) && w.0.accepts(&first.0)) {
+                        self.diags.err(
+                            &w.1,
+                            format!(
+                                "blackboard key `{name}` is written as {} here but as {} at {}",
+                                w.0.name(),
+                                first.0.name(),
+                                first.1
+                            ),
+                            Some("one key holds one type; write `1.0` for a float".into()),
+                        );
+                    }
+                }
+            }
+            for r in &u.readers {
+                for w in &typed {
+                    if !r.0.accepts(&w.0) {
+                        self.diags.err(&r.1, format!("blackboard key `{name}` is read as {} here but written as {} at {}", r.0.name(), w.0.name(), w.1), None);
+                    } else if let (PortType::Enum(vars), Some(Value::Str(s))) = (r.0, &w.2)
+                        && !vars.contains(&&**s)
+                    {
+                        {
+                            self.diags.err(
+                                &w.1,
+                                format!(
+                                    "`{s}` is written to `{name}`, which is read as {} at {}",
+                                    r.0.name(),
+                                    r.1
+                                ),
+                                closest(s, vars.iter().copied())
+                                    .map(|c| format!("did you mean `{c}`?")),
+                            );
+                        }
+                    }
+                }
+            }
+            if u.writers.is_empty()
+                && let Some(r) = u.readers.first()
+            {
+                {
+                    self.diags.err(
+                        &r.1,
+                        format!("blackboard key `{name}` is read here but no node writes it and no initial value sets it"),
+                        Some("write it with `set` or an output port, give it a value under `blackboard:`, or remap it into the subtree".into()),
+                    );
+                }
+            }
+            let ty = typed
+                .first()
+                .map(|w| w.0)
+                .or_else(|| u.readers.iter().map(|r| r.0).find(|t| *t != PortType::Any))
+                .unwrap_or(PortType::Any);
+            // Enum readers constrain what may be stored.
+            let ty = match (
+                ty,
+                u.readers.iter().find(|r| matches!(r.0, PortType::Enum(_))),
+            ) {
+                (PortType::String, Some(r)) => r.0,
+                _ => ty,
+            };
+            self.bb.set_type(slot, ty);
+        }
+        if !self.diags.is_empty() {
+            return None;
+        }
+        let mut child_ids = Vec::new();
+        for (i, ch) in self.children.iter().enumerate() {
+            self.nodes[i].first = child_ids.len() as u32;
+            self.nodes[i].count = ch.len() as u32;
+            child_ids.extend_from_slice(ch);
+        }
+        let n = self.nodes.len();
+        Some(Tree {
+            nodes: self.nodes,
+            child_ids,
+            meta: self.meta,
+            leaves: self.leaves,
+            leaf_bindings: self.leaf_bindings,
+            bb: self.bb,
+            trace: TraceBuffer::default(),
+            visited: vec![0; n],
+            halted: vec![0; n],
+            returned: vec![Status::Idle; n],
+            tick_no: 0,
+            now_s: 0.0,
+        })
+    }
+}

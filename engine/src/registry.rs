@@ -1,0 +1,225 @@
+//! The node registry: leaves registered by name with their ports, docs and a factory.
+
+use std::fmt;
+
+use crate::builtins::{self, BUILTINS};
+use crate::leaf::{Leaf, TickCtx};
+use crate::names::is_snake_case;
+use crate::ports::{PortIndex, PortSpec};
+use crate::status::Status;
+
+/// What kind of leaf a registered node is (for `--list-nodes` and DOT shapes).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LeafKind {
+    /// May return `Running` and be halted.
+    Action,
+    /// Returns `Success` or `Failure` at once.
+    Condition,
+}
+
+/// The declaration of a registered leaf.
+#[derive(Clone, Debug)]
+pub struct LeafSpec {
+    /// Node type name as written in YAML: snake_case, e.g. `probe_lift`.
+    pub name: &'static str,
+    /// One-line documentation.
+    pub doc: &'static str,
+    /// Action or condition.
+    pub kind: LeafKind,
+    /// Declared ports, in order.
+    pub ports: Vec<PortSpec>,
+}
+
+/// Builds one leaf instance; receives the instance's ports to take typed handles from.
+pub type LeafFactory<C> = Box<dyn Fn(&PortIndex<'_>) -> Result<Box<dyn Leaf<C>>, String>>;
+
+/// Why a registration was refused.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct RegistryError(pub String);
+
+impl fmt::Display for RegistryError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for RegistryError {}
+
+/// All leaf types a loader may instantiate, besides the built-ins.
+pub struct Registry<C> {
+    pub(crate) entries: Vec<(LeafSpec, LeafFactory<C>)>,
+}
+
+impl<C> Default for Registry<C> {
+    fn default() -> Self {
+        Registry {
+            entries: Vec::new(),
+        }
+    }
+}
+
+struct FnLeaf<F>(F);
+
+impl<C, F: FnMut(&mut TickCtx<'_, C>) -> Status> Leaf<C> for FnLeaf<F> {
+    fn on_start(&mut self, ctx: &mut TickCtx<'_, C>) -> Status {
+        (self.0)(ctx)
+    }
+    fn on_running(&mut self, ctx: &mut TickCtx<'_, C>) -> Status {
+        (self.0)(ctx)
+    }
+}
+
+impl<C: 'static> Registry<C> {
+    /// An empty registry (the built-ins are always available).
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Registers a stateful leaf. The name must be snake_case, unique, and not a built-in;
+    /// port names must be unique.
+    pub fn register(
+        &mut self,
+        spec: LeafSpec,
+        factory: impl Fn(&PortIndex<'_>) -> Result<Box<dyn Leaf<C>>, String> + 'static,
+    ) -> Result<(), RegistryError> {
+        if !is_snake_case(spec.name) {
+            return Err(RegistryError(format!(
+                "leaf name `{}` is not snake_case",
+                spec.name
+            )));
+        }
+        if builtins::find(spec.name).is_some() || spec.name == "subtree" {
+            return Err(RegistryError(format!(
+                "leaf name `{}` is a built-in node",
+                spec.name
+            )));
+        }
+        if self.find(spec.name).is_some() {
+            return Err(RegistryError(format!(
+                "leaf `{}` is already registered",
+                spec.name
+            )));
+        }
+        for (i, p) in spec.ports.iter().enumerate() {
+            if matches!(p.name, "name" | "child" | "children") || !is_snake_case(p.name) {
+                return Err(RegistryError(format!(
+                    "leaf `{}`: port name `{}` is reserved or not snake_case (`name`, `child`, `children` structure a node)",
+                    spec.name, p.name
+                )));
+            }
+            if spec.ports[..i].iter().any(|q| q.name == p.name) {
+                return Err(RegistryError(format!(
+                    "leaf `{}`: port `{}` declared twice",
+                    spec.name, p.name
+                )));
+            }
+            if matches!(p.default, crate::ports::PortDefault::Value(_))
+                && p.dir != crate::ports::PortDir::In
+            {
+                return Err(RegistryError(format!(
+                    "leaf `{}`: port `{}` is not an input and cannot have a literal default",
+                    spec.name, p.name
+                )));
+            }
+        }
+        self.entries.push((spec, Box::new(factory)));
+        Ok(())
+    }
+
+    /// Registers a synchronous leaf (a condition or an instant action): `make` builds, per
+    /// instance, a closure called on every tick that returns `Success` or `Failure`.
+    pub fn register_sync<F>(
+        &mut self,
+        spec: LeafSpec,
+        make: impl Fn(&PortIndex<'_>) -> Result<F, String> + 'static,
+    ) -> Result<(), RegistryError>
+    where
+        F: FnMut(&mut TickCtx<'_, C>) -> Status + 'static,
+    {
+        self.register(spec, move |ports| {
+            Ok(Box::new(FnLeaf(make(ports)?)) as Box<dyn Leaf<C>>)
+        })
+    }
+
+    /// The spec of a registered leaf.
+    pub fn find(&self, name: &str) -> Option<&LeafSpec> {
+        self.entries.iter().map(|(s, _)| s).find(|s| s.name == name)
+    }
+
+    pub(crate) fn index_of(&self, name: &str) -> Option<usize> {
+        self.entries.iter().position(|(s, _)| s.name == name)
+    }
+
+    /// Registered leaf specs, in registration order.
+    pub fn leaves(&self) -> impl Iterator<Item = &LeafSpec> {
+        self.entries.iter().map(|(s, _)| s)
+    }
+
+    /// Every known node type name: built-ins, `subtree`, then registered leaves.
+    pub fn all_names(&self) -> Vec<&'static str> {
+        let mut v: Vec<&'static str> = BUILTINS.iter().map(|b| b.name).collect();
+        v.push("subtree");
+        v.extend(self.entries.iter().map(|(s, _)| s.name));
+        v
+    }
+
+    /// The reference a tree author needs: every node with its children count, ports and docs.
+    pub fn describe(&self) -> String {
+        use std::fmt::Write;
+        let mut out = String::new();
+        let port_lines = |out: &mut String, ports: &[PortSpec]| {
+            for p in ports {
+                let def = match &p.default {
+                    crate::ports::PortDefault::Required => "required".to_string(),
+                    crate::ports::PortDefault::Value(v) => format!("default {v}"),
+                    crate::ports::PortDefault::Key(k) => format!("default {{{k}}}"),
+                };
+                let _ = writeln!(
+                    out,
+                    "    {:<12} {:<5} {:<22} {:<16} {}",
+                    p.name,
+                    p.dir.name(),
+                    p.ty.name(),
+                    def,
+                    p.doc
+                );
+            }
+        };
+        for cat in ["control", "decorator", "leaf"] {
+            let _ = writeln!(out, "# built-in {cat}s");
+            for b in BUILTINS.iter().filter(|b| b.category == cat) {
+                let _ = writeln!(out, "{}  [{}]  {}", b.name, b.children.describe(), b.doc);
+                port_lines(&mut out, &(b.ports)());
+            }
+            if cat == "decorator" {
+                let _ = writeln!(
+                    out,
+                    "subtree  [no children]  Runs the tree named `tree` in its own blackboard scope."
+                );
+                let _ = writeln!(
+                    out,
+                    "    {:<12} {:<5} {:<22} {:<16} name of a tree in `trees:` (this file or an include)",
+                    "tree", "in", "string", "required"
+                );
+                let _ = writeln!(
+                    out,
+                    "    {:<12} {:<5} {:<22} {:<16} remapping: inner key -> \"{{outer_key}}\" or a literal",
+                    "ports", "in", "map", "default {}"
+                );
+            }
+            let _ = writeln!(out);
+        }
+        if !self.entries.is_empty() {
+            let _ = writeln!(out, "# registered leaves");
+            for (s, _) in &self.entries {
+                let kind = match s.kind {
+                    LeafKind::Action => "action",
+                    LeafKind::Condition => "condition",
+                };
+                let _ = writeln!(out, "{}  [{kind}]  {}", s.name, s.doc);
+                port_lines(&mut out, &s.ports);
+            }
+        }
+        out
+    }
+}

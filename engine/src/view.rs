@@ -1,0 +1,111 @@
+//! Human-readable views of a tree: the per-tick ascii view (as py_trees' `ascii_tree` with
+//! visited nodes) used by snapshot tests, and Graphviz DOT.
+
+use std::fmt::Write;
+
+use crate::status::Status;
+use crate::tree::{Kind, Tree};
+
+fn mark(s: Status) -> &'static str {
+    match s {
+        Status::Idle => "-",
+        Status::Running => "*",
+        Status::Success => "+",
+        Status::Failure => "x",
+        Status::Skipped => "~",
+    }
+}
+
+impl<C> Tree<C> {
+    /// The last tick as an indented tree of the nodes it visited or halted, one per line:
+    /// `[*] type "name"` with what the node returned (`*` running, `+` success, `x` failure,
+    /// `~` skipped), and `(halted)` after a node that was running and was halted during the tick
+    /// (`[-]` if it was halted without being ticked).
+    pub fn ascii_tick(&self) -> String {
+        let mut out = format!(
+            "tick {} @ {:.3} s: {}\n",
+            self.tick_no,
+            self.now_s,
+            self.root_status()
+        );
+        for (i, m) in self.meta.iter().enumerate() {
+            let visited = self.visited[i] == self.tick_no;
+            let halted = self.halted[i] == self.tick_no && self.tick_no > 0;
+            if !visited && !halted {
+                continue;
+            }
+            let s = if visited {
+                self.returned[i]
+            } else {
+                self.nodes[i].status
+            };
+            let _ = write!(
+                out,
+                "{}[{}] {}",
+                "  ".repeat(m.depth as usize + 1),
+                mark(s),
+                m.type_name
+            );
+            if let Some(n) = &m.name {
+                let _ = write!(out, " \"{n}\"");
+            }
+            if halted {
+                out.push_str(" (halted)");
+            }
+            out.push('\n');
+        }
+        out
+    }
+
+    /// The whole tree as an indented outline with current statuses (for `--dot`'s text twin and
+    /// debugging).
+    pub fn outline(&self) -> String {
+        let mut out = String::new();
+        for (i, m) in self.meta.iter().enumerate() {
+            let _ = write!(
+                out,
+                "{}[{}] {}",
+                "  ".repeat(m.depth as usize),
+                mark(self.nodes[i].status),
+                m.type_name
+            );
+            if let Some(n) = &m.name {
+                let _ = write!(out, " \"{n}\"");
+            }
+            out.push('\n');
+        }
+        out
+    }
+
+    /// The tree as Graphviz DOT: controls are boxes, decorators diamonds-ish (hexagons),
+    /// leaves ellipses, subtrees folders; labels show type, name and literal parameters.
+    pub fn to_dot(&self) -> String {
+        let mut out = String::from("digraph tree {\n  node [fontname=\"Helvetica\"];\n");
+        for (i, m) in self.meta.iter().enumerate() {
+            let shape = match self.nodes[i].kind {
+                Kind::SubTree => "folder",
+                _ if self.nodes[i].count > 1 => "box",
+                _ if self.nodes[i].count == 1 => "hexagon",
+                _ => "ellipse",
+            };
+            let mut label = m.type_name.to_string();
+            if let Some(n) = &m.name {
+                label.push_str(&format!("\\n{n}"));
+            }
+            let label = label.replace('"', "\\\"");
+            let _ = writeln!(out, "  n{i} [label=\"{label}\", shape={shape}];");
+        }
+        for (i, n) in self.nodes.iter().enumerate() {
+            for k in 0..n.count as usize {
+                let _ = writeln!(out, "  n{i} -> n{};", self.child_ids[n.first as usize + k]);
+            }
+        }
+        out.push_str("}\n");
+        out
+    }
+
+    /// Source location of node `index` (file:line:column of its YAML).
+    pub fn node_loc(&self, index: u32) -> Option<String> {
+        self.meta.get(index as usize).map(|m| m.loc.to_string())
+    }
+}

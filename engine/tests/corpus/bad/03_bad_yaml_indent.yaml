@@ -1,0 +1,5 @@
+trees:
+  Main:
+    sequence:
+      - always_success
+     - always_failure

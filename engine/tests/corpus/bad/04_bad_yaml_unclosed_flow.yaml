@@ -1,0 +1,2 @@
+trees:
+  Main: {sequence: [always_success, always_failure

@@ -1,0 +1,2 @@
+trees:
+	Main: always_success

@@ -1,0 +1,5 @@
+trees:
+  Main:
+    sequence:
+      - always_sucess
+      - fallbak: [always_success]

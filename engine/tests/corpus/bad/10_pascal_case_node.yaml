@@ -1,0 +1,4 @@
+trees:
+  Main:
+    ReactiveSequence:
+      - AlwaysSuccess

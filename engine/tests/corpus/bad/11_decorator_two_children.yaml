@@ -1,0 +1,4 @@
+trees:
+  Main:
+    inverter:
+      children: [always_success, always_failure]

@@ -1,0 +1,3 @@
+trees:
+  Main:
+    if_then_else: [always_success]

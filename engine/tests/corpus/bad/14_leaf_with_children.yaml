@@ -1,0 +1,3 @@
+trees:
+  Main:
+    always_success: [always_failure]

@@ -1,0 +1,5 @@
+trees:
+  Main:
+    retry:
+      attemps: 3
+      child: always_failure

@@ -1,0 +1,3 @@
+trees:
+  Main:
+    wait: {seconds: .nan}

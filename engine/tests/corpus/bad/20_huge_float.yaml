@@ -1,0 +1,3 @@
+trees:
+  Main:
+    timeout: {seconds: 1e400, child: always_success}

@@ -1,0 +1,3 @@
+trees:
+  Loop:
+    sequence: [{subtree: {tree: Loop}}]

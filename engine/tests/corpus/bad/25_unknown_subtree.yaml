@@ -1,0 +1,5 @@
+main_tree: Main
+trees:
+  Main:
+    subtree: {tree: Lfit}
+  Lift: always_success

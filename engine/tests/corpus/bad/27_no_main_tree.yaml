@@ -1,0 +1,3 @@
+trees:
+  A: always_success
+  B: always_failure

@@ -1,0 +1,3 @@
+main_tree: Mian
+trees:
+  Main: always_success

@@ -1,0 +1,3 @@
+include: [does_not_exist.yaml]
+trees:
+  Main: always_success

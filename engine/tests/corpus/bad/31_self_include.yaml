@@ -1,0 +1,3 @@
+include: 31_self_include.yaml
+trees:
+  Main: always_success

@@ -1,0 +1,3 @@
+trees:
+  Main:
+    set: {key: strategy, value: lift}

@@ -1,0 +1,4 @@
+trees:
+  Main:
+    sequence: [always_success]
+    name: root

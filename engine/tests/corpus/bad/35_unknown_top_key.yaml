@@ -1,0 +1,3 @@
+tress:
+  Main: always_success
+main_tree: Main

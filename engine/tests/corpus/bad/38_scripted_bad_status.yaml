@@ -1,0 +1,3 @@
+trees:
+  Main:
+    scripted: {statuses: [running, done]}

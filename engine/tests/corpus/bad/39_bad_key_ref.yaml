@@ -1,0 +1,3 @@
+trees:
+  Main:
+    check: {key: "{2fast}", value: 1}

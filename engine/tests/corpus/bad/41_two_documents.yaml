@@ -1,0 +1,5 @@
+trees:
+  Main: always_success
+---
+trees:
+  Other: always_success

@@ -1,0 +1,2 @@
+- always_success
+- always_failure

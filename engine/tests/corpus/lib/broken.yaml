@@ -1,0 +1,4 @@
+trees:
+  Broken:
+    sequence:
+      - wiat: {seconds: 1}

@@ -1,0 +1,194 @@
+//! The `bt-run` command line: parsing, loading, running, printing, exit codes.
+
+use std::fs::OpenOptions;
+use std::io::{BufWriter, Write};
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Instant;
+
+use clap::Parser;
+use haul_engine::{Loader, Registry, Status};
+
+use crate::runner::{RunOptions, run};
+use crate::world::WorldHook;
+
+const AFTER_HELP: &str = "\
+Examples:
+  bt-run trees/examples/hello.yaml
+  bt-run trees/examples/hello.yaml --json --trace /tmp/hello.jsonl
+  bt-run trees/carry.yaml --object drawer --seed 7 --max-time 120
+  bt-run --list-nodes
+  bt-run trees/examples/hello.yaml --dot | dot -Tsvg > hello.svg
+
+Trees live in trees/ (trees/carry.yaml, trees/strategies/, trees/examples/); the format is
+described in docs/tree-authoring.md and the trace in docs/trace-format.md. The last line on
+stdout is the summary (one JSON object with --json). RUST_LOG=haul_engine=trace prints every
+status change and blackboard write on stderr.
+
+Exit codes:
+  0  the tree succeeded
+  1  the tree failed (or was halted at --max-time, or the robot fell)
+  2  bad input: unreadable or invalid tree, bad option, trace file already exists";
+
+/// Runs a haul mission tree (YAML behaviour tree) in simulation time.
+#[derive(Parser, Debug)]
+#[command(name = "bt-run", version, about, after_help = AFTER_HELP)]
+pub struct Args {
+    /// The tree file (YAML). Not needed with --list-nodes.
+    #[arg(value_name = "TREE.yaml", required_unless_present = "list_nodes")]
+    pub tree: Option<PathBuf>,
+    /// Object to carry: a catalog name (e.g. drawer) or a path; passed to the simulator.
+    #[arg(long, value_name = "NAME|PATH")]
+    pub object: Option<String>,
+    /// Write every status change and blackboard write as JSON lines to FILE.
+    #[arg(long, value_name = "FILE")]
+    pub trace: Option<PathBuf>,
+    /// Overwrite the --trace file if it exists (by default an existing file is never touched).
+    #[arg(long)]
+    pub force: bool,
+    /// Print the summary as one JSON object.
+    #[arg(long)]
+    pub json: bool,
+    /// Print the tree as Graphviz DOT and exit without running it.
+    #[arg(long)]
+    pub dot: bool,
+    /// Print every node type with its ports and docs, and exit.
+    #[arg(long)]
+    pub list_nodes: bool,
+    /// Simulation-time cap, s: the tree is halted and the run fails past it.
+    #[arg(long, value_name = "SECONDS", default_value_t = 300.0)]
+    pub max_time: f64,
+    /// Seed for the simulator's randomness (disturbances, noise).
+    #[arg(long, value_name = "N", default_value_t = 0)]
+    pub seed: u64,
+}
+
+fn bad_input(msg: impl std::fmt::Display) -> ExitCode {
+    eprintln!("bt-run: {msg}");
+    ExitCode::from(2)
+}
+
+/// Parses the process arguments and runs; returns the exit code.
+pub fn main_with<H: WorldHook>(hook: H) -> ExitCode {
+    let args = match Args::try_parse() {
+        Ok(a) => a,
+        Err(e) => {
+            let code = if e.use_stderr() { 2 } else { 0 };
+            let _ = e.print();
+            return ExitCode::from(code);
+        }
+    };
+    run_args(hook, &args)
+}
+
+/// Runs with already-parsed arguments.
+pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
+    let wall = Instant::now();
+    let mut registry: Registry<H::Ctx> = Registry::new();
+    if let Err(e) = hook.register(&mut registry) {
+        return bad_input(format!("leaf registration failed: {e}"));
+    }
+    if args.list_nodes {
+        print!("{}", registry.describe());
+        return ExitCode::SUCCESS;
+    }
+    let Some(tree_path) = &args.tree else {
+        return bad_input("no tree file given");
+    };
+    if !(args.max_time.is_finite() && args.max_time >= 0.0) {
+        return bad_input(format!(
+            "--max-time must be a finite number of seconds >= 0, got {}",
+            args.max_time
+        ));
+    }
+    let mut tree = match Loader::new(&registry).load_file(tree_path) {
+        Ok(t) => t,
+        Err(e) => {
+            eprintln!("{e}");
+            return ExitCode::from(2);
+        }
+    };
+    if args.dot {
+        print!("{}", tree.to_dot());
+        return ExitCode::SUCCESS;
+    }
+    if args.object.is_some() && !hook.has_simulator() {
+        eprintln!(
+            "bt-run: warning: this build has no simulator; --object is ignored and only built-in nodes exist"
+        );
+    }
+    let mut trace_out = match &args.trace {
+        None => None,
+        Some(p) => {
+            let mut o = OpenOptions::new();
+            o.write(true);
+            if args.force {
+                o.create(true).truncate(true);
+            } else {
+                // create_new: fails if the file exists, so nothing the user had is lost.
+                o.create_new(true);
+            }
+            match o.open(p) {
+                Ok(f) => Some(BufWriter::new(f)),
+                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
+                    return bad_input(format!(
+                        "trace file `{}` exists; pass --force to overwrite it",
+                        p.display()
+                    ));
+                }
+                Err(e) => {
+                    return bad_input(format!("cannot create trace file `{}`: {e}", p.display()));
+                }
+            }
+        }
+    };
+    let mut world = match hook.make_world(args.object.as_deref(), args.seed) {
+        Ok(w) => w,
+        Err(e) => return bad_input(format!("cannot build the world: {e}")),
+    };
+    let opts = RunOptions {
+        dt_s: hook.tick_period_s(),
+        max_time_s: args.max_time,
+    };
+    let outcome = run(
+        &mut tree,
+        world.as_mut(),
+        &opts,
+        trace_out.as_mut().map(|w| w as &mut dyn Write),
+    );
+    if let Some(Err(e)) = trace_out.as_mut().map(Write::flush) {
+        eprintln!("bt-run: cannot write the trace: {e}");
+    }
+    let outcome = match outcome {
+        Ok(o) => o,
+        Err(e) => {
+            eprintln!("bt-run: {e}");
+            return ExitCode::from(1);
+        }
+    };
+    let wall_s = wall.elapsed().as_secs_f64();
+    if args.json {
+        let mut j = outcome.to_json(wall_s);
+        if let Some(m) = j.as_object_mut() {
+            m.insert(
+                "tree".into(),
+                serde_json::json!(tree_path.display().to_string()),
+            );
+            m.insert(
+                "object".into(),
+                args.object
+                    .as_ref()
+                    .map_or(serde_json::Value::Null, |o| serde_json::json!(o)),
+            );
+            m.insert("seed".into(), serde_json::json!(args.seed));
+        }
+        println!("{j}");
+    } else {
+        println!("{}", outcome.to_line(wall_s));
+    }
+    if outcome.status == Status::Success {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::from(1)
+    }
+}

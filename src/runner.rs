@@ -1,0 +1,160 @@
+//! The run loop: tick, record the trace, advance the world, until the root completes, the
+//! robot falls, or the sim-time cap is reached.
+
+use std::io::Write;
+
+use haul_engine::{Status, Tree, Value};
+use serde_json::{Map, Value as Json, json};
+
+use crate::world::World;
+
+/// Settings of one run.
+#[derive(Clone, Debug)]
+pub struct RunOptions {
+    /// Tick period, s (> 0).
+    pub dt_s: f64,
+    /// Simulation-time cap, s: past it the tree is halted and the run fails.
+    pub max_time_s: f64,
+}
+
+/// How a run ended.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Outcome {
+    /// `Success` only if the root returned success.
+    pub status: Status,
+    /// Why the run stopped, in words.
+    pub reason: String,
+    /// Simulation time of the last tick, s.
+    pub sim_time_s: f64,
+    /// Ticks done.
+    pub ticks: u64,
+    /// Whether the robot fell.
+    pub fell: bool,
+    /// The main-tree blackboard key `strategy`, if the tree set it to a string.
+    pub strategy: Option<String>,
+    /// The world's extra summary fields.
+    pub extra: Map<String, Json>,
+}
+
+/// Writes trace events as JSON lines (see `docs/trace-format.md`).
+pub fn write_events<C>(tree: &mut Tree<C>, out: &mut dyn Write) -> std::io::Result<()> {
+    for e in tree.take_events() {
+        serde_json::to_writer(&mut *out, &tree.event_json(&e))?;
+        out.write_all(b"\n")?;
+    }
+    Ok(())
+}
+
+/// Runs `tree` in `world`. Errors are I/O errors of the trace or failures of the world.
+pub fn run<C>(
+    tree: &mut Tree<C>,
+    world: &mut dyn World<C>,
+    opts: &RunOptions,
+    mut trace: Option<&mut dyn Write>,
+) -> Result<Outcome, String> {
+    if !(opts.dt_s.is_finite() && opts.dt_s > 0.0) {
+        return Err(format!(
+            "tick period must be a positive number of seconds, got {}",
+            opts.dt_s
+        ));
+    }
+    tree.set_tracing(trace.is_some());
+    let mut k: u64 = 0;
+    let (status, reason) = loop {
+        // Time is k * dt (not a running sum) so that timers of k * dt fire on their tick.
+        let t = k as f64 * opts.dt_s;
+        let s = tree.tick(t, world.context());
+        if let Some(w) = trace.as_deref_mut() {
+            write_events(tree, w).map_err(|e| format!("cannot write the trace: {e}"))?;
+        }
+        if s != Status::Running {
+            break (s, format!("the root returned {s}"));
+        }
+        if world.fell() {
+            tree.halt(world.context());
+            break (Status::Failure, "the robot fell".to_string());
+        }
+        let next = (k + 1) as f64 * opts.dt_s;
+        if next > opts.max_time_s {
+            tree.halt(world.context());
+            break (
+                Status::Failure,
+                format!(
+                    "sim time would pass --max-time {} s; the tree was halted",
+                    opts.max_time_s
+                ),
+            );
+        }
+        world
+            .advance(opts.dt_s)
+            .map_err(|e| format!("the world failed at t = {next} s: {e}"))?;
+        k += 1;
+    };
+    if let Some(w) = trace {
+        write_events(tree, w).map_err(|e| format!("cannot write the trace: {e}"))?;
+    }
+    let strategy = match tree.blackboard().get_by_name("strategy") {
+        Some(Value::Str(s)) => Some(s.to_string()),
+        _ => None,
+    };
+    Ok(Outcome {
+        status: if status == Status::Success {
+            Status::Success
+        } else {
+            Status::Failure
+        },
+        reason,
+        sim_time_s: k as f64 * opts.dt_s,
+        ticks: tree.tick_count(),
+        fell: world.fell(),
+        strategy,
+        extra: world.report(),
+    })
+}
+
+impl Outcome {
+    /// The JSON summary (`status`, `strategy`, `sim_time_s`, `wall_time_s`, `ticks`, `fell`,
+    /// `reason`, then the world's fields).
+    pub fn to_json(&self, wall_time_s: f64) -> Json {
+        let mut m = Map::new();
+        m.insert(
+            "status".into(),
+            json!(if self.status == Status::Success {
+                "success"
+            } else {
+                "failure"
+            }),
+        );
+        m.insert(
+            "strategy".into(),
+            self.strategy.as_ref().map_or(Json::Null, |s| json!(s)),
+        );
+        m.insert("sim_time_s".into(), json!(self.sim_time_s));
+        m.insert("wall_time_s".into(), json!(wall_time_s));
+        m.insert("ticks".into(), json!(self.ticks));
+        m.insert("fell".into(), json!(self.fell));
+        m.insert("reason".into(), json!(self.reason));
+        for (k, v) in &self.extra {
+            m.entry(k.clone()).or_insert_with(|| v.clone());
+        }
+        Json::Object(m)
+    }
+
+    /// The one-line human summary.
+    pub fn to_line(&self, wall_time_s: f64) -> String {
+        format!(
+            "{} strategy={} sim_time_s={:.3} ticks={} fell={} wall_time_s={:.3} ({})",
+            if self.status == Status::Success {
+                "SUCCESS"
+            } else {
+                "FAILURE"
+            },
+            self.strategy.as_deref().unwrap_or("null"),
+            self.sim_time_s,
+            self.ticks,
+            self.fell,
+            wall_time_s,
+            self.reason
+        )
+    }
+}

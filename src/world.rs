@@ -1,0 +1,80 @@
+//! The seam between the runner and a simulated (or real) world.
+//!
+//! The runner ticks the tree, then lets the world run physics and control for one tick
+//! period. A crate that provides a world implements [`WorldHook`]: it registers its leaves and
+//! builds the world for the `--object` and `--seed` given on the command line.
+
+use haul_engine::{Registry, RegistryError};
+use serde_json::{Map, Value};
+
+/// A world the tree acts in, over the tree's user context `C` (e.g. a controller).
+pub trait World<C> {
+    /// The user context handed to every tick of the tree.
+    fn context(&mut self) -> &mut C;
+    /// Runs physics and control for `dt_s` seconds of simulation time (between two ticks).
+    fn advance(&mut self, dt_s: f64) -> Result<(), String>;
+    /// True once the robot has fallen (the run then stops with status failure).
+    fn fell(&self) -> bool;
+    /// Extra summary fields (e.g. object displacement), merged into the JSON summary.
+    fn report(&self) -> Map<String, Value>;
+}
+
+/// What `bt-run` is built with: which leaves exist and how a world is made.
+pub trait WorldHook {
+    /// The tree's user context.
+    type Ctx: 'static;
+    /// Registers this world's leaves.
+    fn register(&self, registry: &mut Registry<Self::Ctx>) -> Result<(), RegistryError>;
+    /// Builds the world for `--object` (a catalog name or a path) and `--seed`.
+    fn make_world(
+        &self,
+        object: Option<&str>,
+        seed: u64,
+    ) -> Result<Box<dyn World<Self::Ctx>>, String>;
+    /// Whether this hook simulates anything (false: sim time only advances).
+    fn has_simulator(&self) -> bool {
+        true
+    }
+    /// Tree tick period, s.
+    fn tick_period_s(&self) -> f64 {
+        0.01
+    }
+}
+
+/// No world: built-in nodes only; simulation time advances by the tick period per tick.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct NoWorld;
+
+/// The world of [`NoWorld`]: a clock and nothing else.
+#[derive(Debug, Default)]
+pub struct ClockOnly {
+    ctx: (),
+}
+
+impl World<()> for ClockOnly {
+    fn context(&mut self) -> &mut () {
+        &mut self.ctx
+    }
+    fn advance(&mut self, _dt_s: f64) -> Result<(), String> {
+        Ok(())
+    }
+    fn fell(&self) -> bool {
+        false
+    }
+    fn report(&self) -> Map<String, Value> {
+        Map::new()
+    }
+}
+
+impl WorldHook for NoWorld {
+    type Ctx = ();
+    fn register(&self, _registry: &mut Registry<()>) -> Result<(), RegistryError> {
+        Ok(())
+    }
+    fn make_world(&self, _object: Option<&str>, _seed: u64) -> Result<Box<dyn World<()>>, String> {
+        Ok(Box::new(ClockOnly::default()))
+    }
+    fn has_simulator(&self) -> bool {
+        false
+    }
+}

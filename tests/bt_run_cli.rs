@@ -1,0 +1,175 @@
+//! `bt-run` end to end: exit codes, the summary line, the trace file, --max-time, --list-nodes,
+//! --dot, and the malformed-tree corpus (every file: exit 2, located message, no panic).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn bt_run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_bt-run"))
+        .args(args)
+        .current_dir(root())
+        .output()
+        .expect("bt-run starts")
+}
+
+fn last_line(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout)
+        .lines()
+        .last()
+        .unwrap_or("")
+        .to_string()
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let p = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+        .join(format!("bt-run-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_file(&p);
+    p
+}
+
+#[test]
+fn example_tree_succeeds_with_a_json_summary_on_the_last_line() {
+    let o = bt_run(&["trees/examples/hello.yaml", "--json"]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "stderr: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let j: serde_json::Value = serde_json::from_str(&last_line(&o)).expect("summary is JSON");
+    assert_eq!(j["status"], "success");
+    assert_eq!(j["strategy"], "push");
+    assert_eq!(j["fell"], false);
+    // wait 0.03 s: running on ticks 1-3, done on tick 4 (t = 0.03 s), where lift's first
+    // attempt starts; its scripted step fails on ticks 5 and 6 (the second attempt starts at
+    // once on tick 5, since the child was running: no yield), push runs on ticks 6-8 and the
+    // root succeeds on tick 8, t = 0.07 s.
+    assert_eq!(j["ticks"], 8);
+    assert!((j["sim_time_s"].as_f64().expect("number") - 0.07).abs() < 1e-12);
+    assert!(j["wall_time_s"].as_f64().is_some());
+}
+
+#[test]
+fn failing_tree_exits_1_and_says_failure() {
+    let o = bt_run(&["trees/examples/failing.yaml"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(last_line(&o).starts_with("FAILURE"), "{}", last_line(&o));
+}
+
+#[test]
+fn max_time_halts_the_tree_and_fails() {
+    let o = bt_run(&["trees/examples/forever.yaml", "--max-time", "1", "--json"]);
+    assert_eq!(o.status.code(), Some(1));
+    let j: serde_json::Value = serde_json::from_str(&last_line(&o)).expect("json");
+    assert_eq!(j["status"], "failure");
+    assert!(j["reason"].as_str().expect("reason").contains("--max-time"));
+    // Ticks at 0, 0.01, ..., 1.00 s: 101 ticks.
+    assert_eq!(j["ticks"], 101);
+}
+
+#[test]
+fn trace_is_written_as_json_lines_and_never_overwritten_without_force() {
+    let p = tmp("trace.jsonl");
+    let ps = p.to_str().expect("utf8 path");
+    let o = bt_run(&["trees/examples/hello.yaml", "--trace", ps]);
+    assert_eq!(o.status.code(), Some(0));
+    let text = std::fs::read_to_string(&p).expect("trace written");
+    let events: Vec<serde_json::Value> = text
+        .lines()
+        .map(|l| serde_json::from_str(l).expect("each line is JSON"))
+        .collect();
+    assert!(
+        events
+            .iter()
+            .any(|e| e["event"] == "write" && e["key"] == "strategy" && e["value"] == "push")
+    );
+    assert!(
+        events
+            .iter()
+            .any(|e| e["event"] == "status" && e["node"] == "Main/mission" && e["to"] == "success")
+    );
+    // A second run must refuse to touch the file.
+    std::fs::write(&p, "keep me\n").expect("write");
+    let o = bt_run(&["trees/examples/hello.yaml", "--trace", ps]);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(std::fs::read_to_string(&p).expect("read"), "keep me\n");
+    let o = bt_run(&["trees/examples/hello.yaml", "--trace", ps, "--force"]);
+    assert_eq!(o.status.code(), Some(0));
+    assert_ne!(std::fs::read_to_string(&p).expect("read"), "keep me\n");
+    let _ = std::fs::remove_file(&p);
+}
+
+#[test]
+fn list_nodes_prints_every_builtin_with_its_ports() {
+    let o = bt_run(&["--list-nodes"]);
+    assert_eq!(o.status.code(), Some(0));
+    let s = String::from_utf8_lossy(&o.stdout);
+    for n in [
+        "reactive_sequence",
+        "parallel",
+        "switch",
+        "retry",
+        "timeout",
+        "scripted",
+        "set",
+        "check",
+        "wait",
+        "subtree",
+    ] {
+        assert!(s.contains(n), "missing {n}");
+    }
+    assert!(s.contains("success_count"));
+}
+
+#[test]
+fn dot_prints_graphviz() {
+    let o = bt_run(&["trees/examples/hello.yaml", "--dot"]);
+    assert_eq!(o.status.code(), Some(0));
+    let s = String::from_utf8_lossy(&o.stdout);
+    assert!(s.starts_with("digraph tree {"));
+    assert!(s.contains("n0 -> n1;"));
+}
+
+#[test]
+fn help_teaches_examples_and_exit_codes() {
+    let o = bt_run(&["--help"]);
+    assert_eq!(o.status.code(), Some(0));
+    let s = String::from_utf8_lossy(&o.stdout);
+    assert!(s.contains("Exit codes:") && s.contains("trees/examples/") && s.contains("--max-time"));
+}
+
+#[test]
+fn bad_options_and_missing_files_exit_2() {
+    assert_eq!(bt_run(&[]).status.code(), Some(2));
+    assert_eq!(
+        bt_run(&["trees/examples/hello.yaml", "--max-time", "nan"])
+            .status
+            .code(),
+        Some(2)
+    );
+    assert_eq!(bt_run(&["no/such/tree.yaml"]).status.code(), Some(2));
+}
+
+#[test]
+fn every_corpus_tree_exits_2_with_a_located_error_and_no_panic() {
+    let dir = Path::new("engine/tests/corpus/bad");
+    let mut n = 0;
+    for e in std::fs::read_dir(root().join(dir)).expect("corpus") {
+        let p = dir.join(e.expect("entry").file_name());
+        let o = bt_run(&[p.to_str().expect("utf8")]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{}: {err}", p.display());
+        assert!(!err.contains("panicked"), "{}: {err}", p.display());
+        assert!(
+            err.contains(".yaml:") && err.contains(": error: "),
+            "{}: unlocated: {err}",
+            p.display()
+        );
+        n += 1;
+    }
+    assert!(n >= 30);
+}

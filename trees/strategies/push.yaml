@@ -1,0 +1,19 @@
+# Pushing (paper Sec. III-B, Table I): preferred to pivoting for a heavy object (Sec. III-D 1).
+# Proved by the Object Tilt / Slide Detection when the object slides.
+name: push
+priority: 2
+description: "Slide the object forward on the floor, in cycles with a pause to step."
+key_motion:
+  probe: tilt_slide
+  verdict: slide
+  # Table I: (x_dot_th, *, 0, 0, 0, *) with x_dot_th > eps. The probe observes x and beta only
+  # (eq. 16); the beta residual must stay below beta_dot_th (eq. 9).
+  rate: { v: [">$xdot_th", "*", 0, 0, 0, "*"], epsilon: "$betadot_th" }
+  # Sec. III-B 3: x_h > x_h,th while theta_h < theta_h,th.
+  displacement: { v: [">$x_h_th", "*", "*", "*", "<$theta_h_th", "*"] }
+grasp: lowest                # Sec. III-D 2 / Fig. 6: pushing is more stable low
+motion:
+  cycles: 3                  # 3 x 0.06 m = 0.18 m (issue 4 asks >= 0.15 m)
+  steps:
+    - translate: { by_m: [0.06, 0, 0], duration_s: 3.0 }
+    - hold: { duration_s: 1.0 }
