@@ -218,3 +218,32 @@ fn pushing_a_wall_without_zmp_modification_drives_the_zmp_to_the_heels() {
         waist.x - waist0.x
     );
 }
+
+#[test]
+fn a_force_beyond_the_eq_25_limit_is_refused_not_clipped() {
+    let mut run = start(false, true);
+    run.run(0.2, |_| {});
+    // Arms hang at half-sitting. A force along x on the hand loads the wrist pitch first: its
+    // 16 N*m limit (FACTS.md) over the 0.17 m from its axis to the grasp frame allows
+    // 16 / 0.17 = 94 N; the hand's own weight (tau0) shifts that by a few newtons. The
+    // shoulder pitch (160 N*m over ~0.67 m, 240 N) and elbow bind later.
+    let x = Vector3::x();
+    let limit = run.ctl.hand_force_limit_n(Side::Right, &x).expect("limit");
+    assert!((limit - 16.0 / 0.17).abs() < 10.0, "limit {limit} N");
+    let over = Wrench {
+        force: x * (limit + 1.0),
+        torque: Vector3::zeros(),
+    };
+    let err = run
+        .ctl
+        .set_target_force(Side::Right, over, 1.0)
+        .expect_err("over the limit");
+    assert!(err.to_string().contains("eq. (25)"), "{err}");
+    let under = Wrench {
+        force: x * (limit - 1.0),
+        torque: Vector3::zeros(),
+    };
+    run.ctl
+        .set_target_force(Side::Right, under, 1.0)
+        .expect("within the limit");
+}

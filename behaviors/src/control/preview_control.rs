@@ -131,6 +131,9 @@ pub struct PreviewGains {
     pub state: RowVector3<f64>,
     /// Preview gains `G_d(1..=N)`; `preview[j-1]` multiplies `p_ref(k+j)`.
     pub preview: Vec<f64>,
+    /// Suffix sums of the preview gains, `preview_tail[j] = Σ_{i ≥ j} preview[i]` (length
+    /// `N + 1`, last entry 0): a reference held from sample `j` on costs one product.
+    pub preview_tail: Vec<f64>,
     /// Riccati iterations used.
     pub riccati_iterations: usize,
     /// Relative residual of the returned `P` in the Riccati equation.
@@ -257,10 +260,15 @@ impl PreviewGains {
             preview.push(bt.dot(&x) / s);
             x = ac.transpose() * x;
         }
+        let mut preview_tail = vec![0.0; preview.len() + 1];
+        for j in (0..preview.len()).rev() {
+            preview_tail[j] = preview_tail[j + 1] + preview[j];
+        }
         Ok(PreviewGains {
             integral,
             state,
             preview,
+            preview_tail,
             riccati_iterations: iterations,
             riccati_residual: residual,
             riccati_solution: p,
@@ -376,7 +384,7 @@ impl PreviewController {
             py += g * r.y;
         }
         if avail < gains.len() {
-            let tail: f64 = gains[avail..].iter().sum();
+            let tail = self.gains.preview_tail[avail];
             px += tail * last.x;
             py += tail * last.y;
         }

@@ -9,16 +9,14 @@
 //! once per control period (sensor frame in, joint command out, then the robot steps). Leaves
 //! only send requests to the controller and read [`Controller::state`]; none touches the robot.
 
-use nalgebra::{DMatrix, DVector, Isometry3, Vector3};
+use nalgebra::{Isometry3, Vector3};
 
 use crate::control::controller::{ControlError, Controller};
-use crate::control::force_limit::hand_force_limit;
 use crate::control::tilt_slide_threshold::{TiltSlideParams, TiltSlideThresholds};
 use crate::leaves::geometry::reaching_convention;
 use crate::leaves::record::MissionRecord;
-use crate::model::{KinematicState, gravity_torques};
 use crate::object_model::ObjectModel;
-use crate::robot_io::{GRASP_FRAMES, JointCommand, SensorFrame, Side};
+use crate::robot_io::{JointCommand, SensorFrame, Side};
 use crate::spo::{LeavingFloorConfig, TiltSlideConfig};
 use crate::strategy::{HandConvention, StrategySet};
 
@@ -68,8 +66,6 @@ pub struct MissionContext {
     pub config: MissionConfig,
     /// SPO signals, verdicts and notes, for plots, latency and the run summary.
     pub record: MissionRecord,
-    /// Joint angles of the last sensor frame, rad, URDF order (for eq. (25)).
-    q_rad: Vec<f64>,
 }
 
 /// Why a robot-derived threshold could not be computed.
@@ -92,7 +88,10 @@ impl MissionContext {
         strategies: StrategySet,
         config: MissionConfig,
     ) -> Result<MissionContext, ThresholdError> {
-        for (what, v) in [("force_cap_n", config.force_cap_n), ("push_cap_n", config.push_cap_n)] {
+        for (what, v) in [
+            ("force_cap_n", config.force_cap_n),
+            ("push_cap_n", config.push_cap_n),
+        ] {
             if !(v.is_finite() && v > 0.0) {
                 return Err(ThresholdError(format!(
                     "{what} {v} N must be positive and finite"
@@ -105,14 +104,12 @@ impl MissionContext {
             strategies,
             config,
             record: MissionRecord::default(),
-            q_rad: Vec::new(),
         })
     }
 
     /// One control period: runs the controller on `frame`, records the SPO signals, and
     /// returns the command for the robot. The runner calls it between ticks.
     pub fn control_period(&mut self, frame: &SensorFrame) -> Result<JointCommand, ControlError> {
-        self.q_rad.clone_from(&frame.q);
         let cmd = self.controller.update(frame)?;
         self.record
             .sample(self.controller.state(), &self.config.hand_convention);
@@ -123,50 +120,23 @@ impl MissionContext {
     /// world direction `dir`, at the last measured configuration, capped by
     /// [`MissionConfig::force_cap_n`], N. Gravity torques hold the arm with the waist fixed.
     pub fn hand_force_limit_n(&self, side: Side, dir: Vector3<f64>) -> Result<f64, ThresholdError> {
-        Ok(self.raw_force_limit_n(side, dir)?.min(self.config.force_cap_n))
+        Ok(self
+            .raw_force_limit_n(side, dir)?
+            .min(self.config.force_cap_n))
     }
 
     /// As [`MissionContext::hand_force_limit_n`], capped by [`MissionConfig::push_cap_n`].
     pub fn push_force_limit_n(&self, side: Side, dir: Vector3<f64>) -> Result<f64, ThresholdError> {
-        Ok(self.raw_force_limit_n(side, dir)?.min(self.config.push_cap_n))
+        Ok(self
+            .raw_force_limit_n(side, dir)?
+            .min(self.config.push_cap_n))
     }
 
-    /// The uncapped eq. (25) limit, N.
+    /// The uncapped eq. (25) limit, N: the controller's, at the last measured configuration.
     fn raw_force_limit_n(&self, side: Side, dir: Vector3<f64>) -> Result<f64, ThresholdError> {
-        let model = self.controller.model();
-        let err = |what: &str, e: &dyn std::fmt::Debug| {
-            ThresholdError(format!(
-                "eq. (25) force limit, {} hand: {what}: {e:?}",
-                side.name()
-            ))
-        };
-        if self.q_rad.len() != model.dof() {
-            return Err(ThresholdError(
-                "eq. (25) force limit: no sensor frame read yet".into(),
-            ));
-        }
-        let n = dir.norm();
-        if !(n.is_finite() && n > 0.0) {
-            return Err(ThresholdError(format!(
-                "eq. (25) force limit: direction {dir:?} is not a non-zero vector"
-            )));
-        }
-        let mut ks = KinematicState::new(model.clone());
-        ks.update(&self.controller.state().base, &self.q_rad)
-            .map_err(|e| err("kinematics", &e))?;
-        let grasp = model
-            .frame_id(GRASP_FRAMES[side.index()])
-            .map_err(|e| err("grasp frame", &e))?;
-        let body = model.root();
-        let tau0 = gravity_torques(&ks, &[body]).map_err(|e| err("gravity torques", &e))?;
-        let jac = ks.frame_jacobian(grasp).map_err(|e| err("Jacobian", &e))?;
-        // Force rows of the hand Jacobian, joint columns only (the waist is held fixed).
-        let dof = model.dof();
-        let j = DMatrix::from_fn(3, dof, |r, c| jac[(r, 6 + c)]);
-        let tau_max = DVector::from_iterator(dof, model.joints().iter().map(|jt| jt.effort));
-        let r = DVector::from_column_slice((dir / n).as_slice());
-        let lim = hand_force_limit(&j, &tau0, &tau_max, &r).map_err(|e| err("limit", &e))?;
-        Ok(lim.max_force_n)
+        self.controller
+            .hand_force_limit_n(side, &dir)
+            .map_err(|e| ThresholdError(format!("eq. (25) force limit, {} hand: {e}", side.name())))
     }
 
     /// Eq. (20) thresholds for a grasp `grasp_height_m` above the floor.

@@ -351,7 +351,9 @@ impl KinematicState {
                 name: format!("#{}", id.0),
             });
         };
-        out.fill(0.0);
+        // The storage is contiguous: a slice fill is a memset, where `Matrix::fill` walks a
+        // strided iterator (measured: 60% of the Jacobian's cost).
+        out.as_mut_slice().fill(0.0);
         let r = p_f - self.pos[0];
         out.fixed_view_mut::<3, 3>(0, 0)
             .copy_from(&Matrix3::identity());

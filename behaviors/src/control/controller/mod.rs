@@ -19,16 +19,17 @@
 
 use std::sync::Arc;
 
-use nalgebra::{Isometry3, Vector2, Vector3};
+use nalgebra::{DMatrix, DVector, Isometry3, Vector2, Vector3};
 
 use crate::control::force_estimator::{ForceEstimator, ForceEstimatorParams};
+use crate::control::force_limit::hand_force_limit;
 use crate::control::impedance::{HandImpedance, ImpedanceParams};
 use crate::control::motion_error::{MotionErrorDetector, MotionErrorParams, MotionEvent};
 use crate::control::pose_reference::{PoseReference, min_jerk};
 use crate::control::preview_control::{PreviewController, PreviewParams};
 use crate::control::whole_body_ik::{HandTarget, IkConfig, IkTargets, WholeBodyIk};
 use crate::control::zmp_modification::ZmpModifier;
-use crate::model::{BaseEstimator, FrameId, KinematicState, RobotModel};
+use crate::model::{BaseEstimator, FrameId, KinematicState, RobotModel, gravity_torques};
 use crate::robot_io::{ForceSensor, GRASP_FRAMES, GripRequest, Side, Wrench};
 
 pub use error::ControlError;
@@ -344,6 +345,17 @@ impl Controller {
             return Err(ControlError::BadRequest(format!("force ramp {ramp_s} s")));
         }
         let i = side.index();
+        let magnitude_n = target.force.norm();
+        if magnitude_n > 0.0 {
+            let limit_n = self.hand_force_limit_n(side, &target.force)?;
+            if magnitude_n > limit_n {
+                return Err(ControlError::OverForceLimit {
+                    side,
+                    requested_n: magnitude_n,
+                    limit_n,
+                });
+            }
+        }
         if ramp_s == 0.0 {
             self.state.target_wrench[i] = target;
             self.force_ramp[i] = None;
@@ -363,6 +375,41 @@ impl Controller {
             });
         }
         Ok(())
+    }
+
+    /// Eqs. (23)-(25): the largest force, N, the object may exert on hand `side` along
+    /// `direction` (world, any length) before an arm joint reaches its URDF torque limit, at the
+    /// last measured configuration, with the waist held (gravity torques `τ₀` of the arm at
+    /// zero hand force).
+    pub fn hand_force_limit_n(
+        &self,
+        side: Side,
+        direction: &Vector3<f64>,
+    ) -> Result<f64, ControlError> {
+        let Some(run) = &self.running else {
+            return Err(ControlError::NotStarted);
+        };
+        let norm = direction.norm();
+        if !(norm.is_finite() && norm > 0.0) {
+            return Err(ControlError::BadRequest(format!(
+                "force direction {direction:?} is not a non-zero vector"
+            )));
+        }
+        let state = &run.measured;
+        let model = &self.model;
+        let tau0 = gravity_torques(state, &[model.root()]).map_err(ControlError::Model)?;
+        let jac = state
+            .frame_jacobian(self.frames.grasp[side.index()])
+            .map_err(ControlError::Model)?;
+        // Force rows, joint columns (the waist held): joints off the arm's chain have zero
+        // columns and set no bound.
+        let dof = model.dof();
+        let j = DMatrix::from_fn(3, dof, |r, c| jac[(r, 6 + c)]);
+        let tau_max = DVector::from_iterator(dof, model.joints().iter().map(|jt| jt.effort));
+        let r = DVector::from_column_slice((direction / norm).as_slice());
+        hand_force_limit(&j, &tau0, &tau_max, &r)
+            .map(|l| l.max_force_n)
+            .map_err(|e| ControlError::Service(format!("eq. (25) force limit: {e:?}")))
     }
 
     /// Whether a hand's target force has reached the value last set.

@@ -225,7 +225,14 @@ impl Controller {
         ];
         let active = [targets[0].is_some(), targets[1].is_some()];
         let now = self.modified_reference(run, &points, active, &self.state.target_wrench)?;
-        self.zmp_window.fill(now);
+        // Without a planned ramp the future is held at today's sample, which preview control
+        // applies through its gains' suffix sum in one product: one sample is enough.
+        let planned = self.force_ramp.iter().any(Option::is_some);
+        if planned {
+            self.zmp_window.fill(now);
+        } else {
+            self.zmp_window[0] = now;
+        }
         for i in 0..2 {
             let Some(ramp) = self.force_ramp[i] else {
                 continue;
@@ -243,9 +250,14 @@ impl Controller {
             }
         }
         self.state.zmp_ref_m = run.zmp_ref_m;
+        let window = if planned {
+            &self.zmp_window[..]
+        } else {
+            &self.zmp_window[..1]
+        };
         let cart = run
             .preview
-            .step(&self.zmp_window)
+            .step(window)
             .map_err(service("preview control"))?;
         self.state.com_target_m = cart.com_m;
 

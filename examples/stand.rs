@@ -3,7 +3,7 @@
 //! `rtf` (simulated seconds per wall second), `waist_drift_m`, `max_joint_error_rad`, `fell`.
 //! `--period-ms P` sets the control period (default 1 ms); `--root DIR` the workspace root.
 //!
-//! Run from the workspace root: `cargo run --release -p haul-sim --example stand -- --seconds 10`.
+//! Run from the workspace root: `cargo run --release --example stand -- --seconds 10`.
 
 use std::path::PathBuf;
 use std::process::ExitCode;

@@ -4,7 +4,7 @@
 //! every 2 s over 10 s, the reference holding its last value beyond the run for the preview.
 //!
 //! ```text
-//! cargo run -p haul-behaviors --example preview_control -- [--dt SECONDS] [--zc METRES]
+//! cargo run --release --example preview_control -- [--dt SECONDS] [--zc METRES]
 //! ```
 //! Bad flags or values print a message and exit with status 2.
 
