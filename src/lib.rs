@@ -6,12 +6,15 @@
 //! - [`cli`]: the `bt-run` command line.
 //! - [`sim_robot`]: the adapter that puts the simulator behind the robot interface the
 //!   controllers use (the only place that sees both `haul-sim` and `haul-behaviors`).
+//! - [`sim_world`]: that simulated robot, its controller and the robot leaves as a world for
+//!   the runner (`bt-run --object`).
 
 #![warn(missing_docs)]
 
 pub mod cli;
 pub mod runner;
 pub mod sim_robot;
+pub mod sim_world;
 pub mod world;
 
 pub use runner::{Outcome, RunOptions, run};

@@ -2,11 +2,27 @@
 
 use std::process::ExitCode;
 
+use clap::Parser;
+
 fn main() -> ExitCode {
     // Tracing events (RUST_LOG=haul_engine=trace) go to stderr; stdout ends with the summary.
     let _ = tracing_subscriber::fmt()
         .with_env_filter(tracing_subscriber::EnvFilter::from_default_env())
         .with_writer(std::io::stderr)
         .try_init();
-    haul::cli::main_with(haul::NoWorld)
+    let args = match haul::cli::Args::try_parse() {
+        Ok(a) => a,
+        Err(e) => {
+            let code = if e.use_stderr() { 2 } else { 0 };
+            let _ = e.print();
+            return ExitCode::from(code);
+        }
+    };
+    // Robot trees run against the simulator, built from the checkout bt-run is started in;
+    // a tree of built-in nodes needs no simulator (and no --object).
+    if args.object.is_some() || args.list_nodes {
+        haul::cli::run_args(haul::sim_world::SimHook::new("."), &args)
+    } else {
+        haul::cli::run_args(haul::NoWorld, &args)
+    }
 }

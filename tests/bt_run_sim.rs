@@ -1,0 +1,69 @@
+//! `bt-run --object`: robot trees run against the simulator, and bad objects are input errors.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn bt_run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_bt-run"))
+        .args(args)
+        .current_dir(PathBuf::from(env!("CARGO_MANIFEST_DIR")))
+        .output()
+        .expect("bt-run starts")
+}
+
+fn summary(o: &Output) -> serde_json::Value {
+    let out = String::from_utf8_lossy(&o.stdout);
+    let last = out.lines().last().unwrap_or("");
+    serde_json::from_str(last).unwrap_or_else(|e| panic!("summary `{last}` is not JSON: {e}"))
+}
+
+#[test]
+fn a_robot_tree_without_an_object_is_bad_input_naming_the_leaves() {
+    let o = bt_run(&["trees/carry.yaml"]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("carry.yaml:"), "located: {err}");
+    assert!(err.contains("reach"), "names the unknown robot leaf: {err}");
+}
+
+#[test]
+fn an_unknown_object_is_bad_input() {
+    let o = bt_run(&["trees/carry.yaml", "--object", "no_such_object"]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("no_such_object"), "{err}");
+}
+
+#[test]
+fn carry_runs_against_the_simulator_and_reports_ground_truth() {
+    // One second of sim time: the mission is still reaching when --max-time halts it, so the
+    // run fails (exit 1), the robot stands, and the object has not been touched.
+    let o = bt_run(&[
+        "trees/carry.yaml",
+        "--object",
+        "cupboard",
+        "--json",
+        "--max-time",
+        "1",
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(1),
+        "stderr: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let s = summary(&o);
+    assert_eq!(s["status"], "failure");
+    assert_eq!(s["fell"], false);
+    assert!(
+        (s["sim_time_s"].as_f64().unwrap() - 1.0).abs() < 0.02,
+        "{s}"
+    );
+    let d = s["object_displacement_m"].as_array().expect("displacement");
+    let moved = d
+        .iter()
+        .map(|v| v.as_f64().unwrap().powi(2))
+        .sum::<f64>()
+        .sqrt();
+    assert!(moved < 1e-3, "untouched object moved {moved} m");
+}
