@@ -55,6 +55,8 @@ fn carry_runs_against_the_simulator_and_reports_ground_truth() {
     let s = summary(&o);
     assert_eq!(s["status"], "failure");
     assert_eq!(s["fell"], false);
+    // No probe has given a verdict yet: no strategy (issue 2: `strategy` is null until set).
+    assert!(s["strategy"].is_null(), "{s}");
     assert!(
         (s["sim_time_s"].as_f64().unwrap() - 1.0).abs() < 0.02,
         "{s}"

@@ -4,8 +4,6 @@
 # (trees/strategies/*.yaml), so `strategy_for_verdict` maps a verdict to its strategy.
 # Run with a MissionContext (behaviors::leaves); the runner reports {strategy}.
 main_tree: Carry
-blackboard:
-  strategy: none
 trees:
   Carry:
     sequence:
