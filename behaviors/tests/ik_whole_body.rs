@@ -11,40 +11,8 @@ use haul_behaviors::control::whole_body_ik::{
 use haul_behaviors::model::{BaseEstimator, KinematicState, RobotModel};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector2, Vector3};
 
-fn hrp2() -> Arc<RobotModel> {
-    let path = format!("{}/../robots/hrp2/hrp2.urdf", env!("CARGO_MANIFEST_DIR"));
-    Arc::new(RobotModel::from_urdf_file(path).expect("hrp2.urdf parses"))
-}
-
-/// Half-sitting of FACTS.md (see tests/model_hrp2.rs), the left arm mirrored.
-fn half_sitting(m: &RobotModel) -> Vec<f64> {
-    let mut q = vec![0.0; m.dof()];
-    let mut set = |name: &str, v: f64| q[m.joint_index(name).unwrap()] = v;
-    for leg in ["RLEG", "LLEG"] {
-        for (i, v) in [0.0, 0.0, -0.4538, 0.8727, -0.4189, 0.0].iter().enumerate() {
-            set(&format!("{leg}_JOINT{i}"), *v);
-        }
-    }
-    for (i, v) in [
-        0.2618,
-        -0.1745,
-        0.0,
-        -std::f64::consts::FRAC_PI_6,
-        0.0,
-        0.0,
-        0.1,
-    ]
-    .iter()
-    .enumerate()
-    {
-        set(&format!("RARM_JOINT{i}"), *v);
-        set(
-            &format!("LARM_JOINT{i}"),
-            if i == 1 || i == 2 || i == 4 { -v } else { *v },
-        );
-    }
-    q
-}
+mod common;
+use common::{half_sitting, hrp2};
 
 /// The robot standing at half-sitting on the world origin, and the IK started there.
 fn standing() -> (Arc<RobotModel>, WholeBodyIk, [Isometry3<f64>; 2]) {

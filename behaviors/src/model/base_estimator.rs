@@ -124,6 +124,13 @@ impl BaseEstimator {
         self.anchors
     }
 
+    /// Kinematics of the last `q` given to [`BaseEstimator::start`] or [`BaseEstimator::update`],
+    /// with the base at the identity: every frame relative to the base. Compose with
+    /// [`BaseEstimator::estimate`] for world frames (no second forward kinematics needed).
+    pub fn relative(&self) -> &KinematicState {
+        &self.local
+    }
+
     /// The latest estimate.
     pub fn estimate(&self) -> Isometry3<f64> {
         self.estimate

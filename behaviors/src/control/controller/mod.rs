@@ -109,8 +109,11 @@ pub struct ControllerState {
 
 /// Everything that exists once the first frame has been read.
 struct Running {
+    /// Also holds the kinematics of the measured configuration relative to the base: world
+    /// frames are the estimate composed with them (one forward kinematics per period).
     base_estimator: BaseEstimator,
-    measured: KinematicState,
+    /// Joint angles of the last sensor frame, rad (for the eq. (25) limit, computed on demand).
+    q_rad: Vec<f64>,
     ik: WholeBodyIk,
     preview: PreviewController,
     feet: [Isometry3<f64>; 2],
@@ -395,8 +398,13 @@ impl Controller {
                 "force direction {direction:?} is not a non-zero vector"
             )));
         }
-        let state = &run.measured;
         let model = &self.model;
+        // Requests are rare: a world-frame state is built here rather than every period.
+        let mut state = KinematicState::new(model.clone());
+        state
+            .update(&self.state.base, &run.q_rad)
+            .map_err(ControlError::Model)?;
+        let state = &state;
         let tau0 = gravity_torques(state, &[model.root()]).map_err(ControlError::Model)?;
         let jac = state
             .frame_jacobian(self.frames.grasp[side.index()])

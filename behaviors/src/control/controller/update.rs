@@ -8,7 +8,7 @@ use crate::control::preview_control::PreviewController;
 use crate::control::sensor_wrench::{wrench_to_world, zmp_from_soles};
 use crate::control::whole_body_ik::{HandTarget, IkTargets, WholeBodyIk};
 use crate::control::zmp_modification::HandWrench;
-use crate::model::{BaseEstimator, KinematicState};
+use crate::model::BaseEstimator;
 use crate::robot_io::{GripRequest, IMU_FRAME, JointCommand, SensorFrame, Wrench};
 
 /// Below this total sole load, N, the measured ZMP is undefined (the robot is in the air).
@@ -95,15 +95,12 @@ impl Controller {
                 "base estimator anchored no foot".into(),
             ));
         };
-        let mut measured = KinematicState::new(self.model.clone());
-        measured
-            .update(&base, &frame.q)
-            .map_err(ControlError::Model)?;
         let mut ik = WholeBodyIk::new(self.model.clone(), self.config.ik.clone())
             .map_err(service("whole-body IK"))?;
         ik.reset(&base, &frame.q)
             .map_err(service("whole-body IK"))?;
-        let com = measured.com();
+        let rel = base_estimator.relative();
+        let com = base.transform_point(&rel.com().into()).coords;
         let feet = [left, right];
         let mid = (left.translation.vector + right.translation.vector) * 0.5;
         let zmp_ref_m = Vector2::new(mid.x, mid.y) + self.config.zmp_offset_m;
@@ -111,9 +108,10 @@ impl Controller {
             .map_err(service("preview control"))?;
         self.zmp_window = vec![zmp_ref_m; preview.reference_len()];
         for i in 0..2 {
-            let pose = measured
-                .frame_pose(self.frames.grasp[i])
-                .unwrap_or_else(Isometry3::identity);
+            let pose = base
+                * rel
+                    .frame_pose(self.frames.grasp[i])
+                    .unwrap_or_else(Isometry3::identity);
             self.state.hand_pose[i] = pose;
             self.state.hand_command[i] = pose;
         }
@@ -122,7 +120,7 @@ impl Controller {
         self.state.time_s = frame.time_s;
         self.running = Some(Running {
             base_estimator,
-            measured,
+            q_rad: frame.q.clone(),
             ik,
             preview,
             feet,
@@ -145,16 +143,12 @@ impl Controller {
             .base_estimator
             .update(&frame.q, &frame.imu.orientation, [true, true])
             .map_err(ControlError::Model)?;
-        run.measured
-            .update(&base, &frame.q)
-            .map_err(ControlError::Model)?;
+        run.q_rad.clone_from(&frame.q);
         self.state.base = base;
-        self.state.com_m = run.measured.com();
-        let pose = |id| {
-            run.measured
-                .frame_pose(id)
-                .unwrap_or_else(Isometry3::identity)
-        };
+        // World frames: the estimate composed with the estimator's base-relative kinematics.
+        let rel = run.base_estimator.relative();
+        self.state.com_m = base.transform_point(&rel.com().into()).coords;
+        let pose = |id| base * rel.frame_pose(id).unwrap_or_else(Isometry3::identity);
         for i in 0..2 {
             let hand = pose(self.frames.grasp[i]);
             self.state.hand_pose[i] = hand;
