@@ -2,21 +2,23 @@
 
 use std::fs::OpenOptions;
 use std::io::{BufWriter, Write};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::time::Instant;
 
 use clap::Parser;
 use haul_engine::{Loader, Registry, Status};
 
+use crate::plot::existing_figure_files;
 use crate::runner::{RunOptions, run};
-use crate::world::WorldHook;
+use crate::world::{World, WorldHook};
 
 const AFTER_HELP: &str = "\
 Examples:
   bt-run trees/examples/hello.yaml
   bt-run trees/examples/hello.yaml --json --trace /tmp/hello.jsonl
   bt-run trees/carry.yaml --object drawer --seed 7 --max-time 120
+  bt-run trees/carry.yaml --object garbage_box --plot /tmp/figs
   bt-run --list-nodes
   bt-run trees/examples/hello.yaml --dot | dot -Tsvg > hello.svg
 
@@ -28,7 +30,8 @@ status change and blackboard write on stderr.
 Exit codes:
   0  the tree succeeded
   1  the tree failed (or was halted at --max-time, or the robot fell)
-  2  bad input: unreadable or invalid tree, bad option, trace file already exists";
+  2  bad input: unreadable or invalid tree, bad option, trace or figure file already exists,
+     figures that cannot be written";
 
 /// Runs a haul mission tree (YAML behaviour tree) in simulation time.
 #[derive(Parser, Debug)]
@@ -43,9 +46,18 @@ pub struct Args {
     /// Write every status change and blackboard write as JSON lines to FILE.
     #[arg(long, value_name = "FILE")]
     pub trace: Option<PathBuf>,
-    /// Overwrite the --trace file if it exists (by default an existing file is never touched).
+    /// Overwrite the --trace file and the --plot figures if they exist (by default an existing
+    /// file is never touched).
     #[arg(long)]
     pub force: bool,
+    /// After the run (also a failed one: the figures explain failures) write the paper's
+    /// figures as PNG into DIR, created if missing: fig10_hand_force_z.png (Fig. 10, hand
+    /// z-force in the leaving-floor probe), fig11_tilt_slide.png (Fig. 11, x_h and θ_h with
+    /// their thresholds in the tilt/slide probe), fig15_hand_force.png (Fig. 15, measured
+    /// against target hand force). A figure without data is skipped. Needs --object. Existing
+    /// files of these names are not overwritten unless --force.
+    #[arg(long, value_name = "DIR")]
+    pub plot: Option<PathBuf>,
     /// Print the summary as one JSON object.
     #[arg(long)]
     pub json: bool,
@@ -112,6 +124,21 @@ pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
         print!("{}", tree.to_dot());
         return ExitCode::SUCCESS;
     }
+    if let Some(dir) = &args.plot {
+        if args.object.is_none() {
+            return bad_input("--plot needs --object: only a simulated mission records signals");
+        }
+        // Checked before the run so that no sim time is spent on figures that cannot be written.
+        if dir.exists() && !dir.is_dir() {
+            return bad_input(format!("--plot `{}` is not a folder", dir.display()));
+        }
+        if let (false, Some(p)) = (args.force, existing_figure_files(dir).first()) {
+            return bad_input(format!(
+                "figure file `{}` exists; pass --force to overwrite it",
+                p.display()
+            ));
+        }
+    }
     if args.object.is_some() && !hook.has_simulator() {
         eprintln!(
             "bt-run: warning: this build has no simulator; --object is ignored and only built-in nodes exist"
@@ -159,11 +186,23 @@ pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
     if let Some(Err(e)) = trace_out.as_mut().map(Write::flush) {
         eprintln!("bt-run: cannot write the trace: {e}");
     }
+    let plots = args
+        .plot
+        .as_deref()
+        .map(|dir| write_plots(world.as_ref(), dir, args.force));
+    if let Some(Err(e)) = &plots {
+        eprintln!("bt-run: {e}");
+    }
+    let plot_failed = matches!(plots, Some(Err(_)));
+    let plots = plots.and_then(Result::ok);
     let outcome = match outcome {
         Ok(o) => o,
         Err(e) => {
             eprintln!("bt-run: {e}");
-            return ExitCode::from(1);
+            for p in plots.iter().flatten() {
+                eprintln!("bt-run: figure {}", p.display());
+            }
+            return ExitCode::from(if plot_failed { 2 } else { 1 });
         }
     };
     let wall_s = wall.elapsed().as_secs_f64();
@@ -181,14 +220,35 @@ pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
                     .map_or(serde_json::Value::Null, |o| serde_json::json!(o)),
             );
             m.insert("seed".into(), serde_json::json!(args.seed));
+            if let Some(p) = &plots {
+                let names: Vec<String> = p.iter().map(|f| f.display().to_string()).collect();
+                m.insert("plots".into(), serde_json::json!(names));
+            }
         }
         println!("{j}");
     } else {
+        for p in plots.iter().flatten() {
+            println!("figure: {}", p.display());
+        }
         println!("{}", outcome.to_line(wall_s));
     }
-    if outcome.status == Status::Success {
+    if plot_failed {
+        ExitCode::from(2)
+    } else if outcome.status == Status::Success {
         ExitCode::SUCCESS
     } else {
         ExitCode::from(1)
     }
+}
+
+/// Writes the world's figures into `dir`; with `force`, first removes the files of the
+/// figures' names (and only those). Errors name the file.
+fn write_plots<C>(world: &dyn World<C>, dir: &Path, force: bool) -> Result<Vec<PathBuf>, String> {
+    if force {
+        for p in existing_figure_files(dir) {
+            std::fs::remove_file(&p)
+                .map_err(|e| format!("cannot replace figure file `{}`: {e}", p.display()))?;
+        }
+    }
+    world.write_plots(dir)
 }

@@ -12,6 +12,7 @@
 #![warn(missing_docs)]
 
 pub mod cli;
+pub mod plot;
 pub mod runner;
 pub mod sim_robot;
 pub mod sim_world;

@@ -174,4 +174,9 @@ impl World<MissionContext> for SimWorld {
         );
         m
     }
+
+    /// The paper's Figs. 10, 11 and 15 from the mission record (see [`crate::plot`]).
+    fn write_plots(&self, dir: &Path) -> Result<Vec<PathBuf>, String> {
+        crate::plot::write_mission_plots(&self.ctx.record, dir).map_err(|e| e.to_string())
+    }
 }

@@ -4,6 +4,8 @@
 //! period. A crate that provides a world implements [`WorldHook`]: it registers its leaves and
 //! builds the world for the `--object` and `--seed` given on the command line.
 
+use std::path::{Path, PathBuf};
+
 use haul_engine::{Registry, RegistryError};
 use serde_json::{Map, Value};
 
@@ -17,6 +19,14 @@ pub trait World<C> {
     fn fell(&self) -> bool;
     /// Extra summary fields (e.g. object displacement), merged into the JSON summary.
     fn report(&self) -> Map<String, Value>;
+    /// Writes the run's figures (PNG) into `dir`, created if missing, never replacing a file;
+    /// returns the files written. A world that records no signals says so.
+    fn write_plots(&self, dir: &Path) -> Result<Vec<PathBuf>, String> {
+        Err(format!(
+            "this world records no signals (run with --object); nothing written to `{}`",
+            dir.display()
+        ))
+    }
 }
 
 /// What `bt-run` is built with: which leaves exist and how a world is made.

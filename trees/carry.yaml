@@ -13,14 +13,16 @@ trees:
         - subtree: {tree: Execute, ports: {strategy: "{strategy}", probe_grasp: "{probe_grasp}"}}
         - release
 
-  # Grasp at the highest pair (HRP-2 reaches it without a deep squat; the lower pairs of the
-  # low catalog objects need the waist below the sim's 0.45 m fall line), then probe in
-  # priority order.
+  # Grasp where lifting would (nearest the shape's centre, Sec. III-D 2), then probe in priority
+  # order. Both probes use that grasp: the catalog's statics give every grasp pair the same
+  # first motion (objects/generate_catalog.py), and a pull near the top of a tall object rocks
+  # it, which dips the reaction force the leaving-floor test watches (measured: the speaker
+  # cabinet gripped at 0.85 m of its 0.90 m read as "lifted" at 4 N).
   Probe:
     sequence:
       name: probe
       children:
-        - select_grasp_point: {strategy: pivot, grasp: "{probe_grasp}"}
+        - select_grasp_point: {strategy: lift, grasp: "{probe_grasp}"}
         - reach: {grasp: "{probe_grasp}"}
         - grasp
         - fallback:

@@ -6,10 +6,11 @@ use crate::leaves::MissionContext;
 use crate::leaves::choice;
 use crate::leaves::execute_strategy::ExecuteStrategy;
 use crate::leaves::hands::{Grip, Reach};
+use crate::leaves::key_motion_spo::KeyMotionSpo;
 use crate::leaves::leaving_floor_spo::LeavingFloorSpo;
 use crate::leaves::tilt_slide_spo::TiltSlideSpo;
 
-/// Adds `reach`, `grasp`, `release`, `leaving_floor_spo`, `tilt_slide_spo`,
+/// Adds `reach`, `grasp`, `release`, `leaving_floor_spo`, `tilt_slide_spo`, `key_motion_spo`,
 /// `strategy_for_verdict`, `select_grasp_point`, `execute_strategy`, `mission_failure` and
 /// `strings_equal`.
 pub fn register_robot_leaves(reg: &mut Registry<MissionContext>) -> Result<(), RegistryError> {
@@ -18,6 +19,7 @@ pub fn register_robot_leaves(reg: &mut Registry<MissionContext>) -> Result<(), R
     reg.register(Grip::spec(false), |_| Ok(Grip::make(false)))?;
     reg.register(LeavingFloorSpo::spec(), LeavingFloorSpo::make)?;
     reg.register(TiltSlideSpo::spec(), TiltSlideSpo::make)?;
+    reg.register(KeyMotionSpo::spec(), KeyMotionSpo::make)?;
     reg.register(ExecuteStrategy::spec(), ExecuteStrategy::make)?;
     reg.register_sync(
         choice::strategy_for_verdict_spec(),

@@ -41,7 +41,7 @@ impl Default for GraspConfig {
         GraspConfig {
             capture_radius_m: 0.01,
             grip_force_limit_n: 150.0,
-            stiffness_n_m: 1.0e5,
+            stiffness_n_m: 2.0e4,
             damping_n_s_m: 300.0,
             rot_stiffness_nm_rad: 500.0,
             rot_damping_nm_s_rad: 0.3,

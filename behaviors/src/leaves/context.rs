@@ -12,6 +12,7 @@
 use nalgebra::{Isometry3, Vector3};
 
 use crate::control::controller::{ControlError, Controller};
+use crate::control::impedance::{AxisImpedance, ImpedanceParams};
 use crate::control::tilt_slide_threshold::{TiltSlideParams, TiltSlideThresholds};
 use crate::leaves::geometry::reaching_convention;
 use crate::leaves::record::MissionRecord;
@@ -38,6 +39,45 @@ pub struct MissionConfig {
     pub leaving_floor: LeavingFloorConfig,
     /// Hand orientation in each grasp point's contact frame (geometric calculator).
     pub hand_convention: HandConvention,
+    /// Eq. (27) gains while the leaving-floor probe pulls up (see [`probe_impedance`]).
+    pub lift_probe_impedance: ImpedanceParams,
+    /// Eq. (27) gains while the tilt/slide probe pushes (see [`probe_impedance`]).
+    pub push_probe_impedance: ImpedanceParams,
+}
+
+/// The probes' hand impedance: compliant, so that the hands follow the object (eq. 16), with
+/// translational damping `damping_n_s_m` (rotation: M, D, K = 5, 50, 5).
+///
+/// With the controller's default stiffness (K = 400 N/m, 200 N·m/rad) a hand pushing with a
+/// force error e settles e / K ahead of its reference: a sliding object is followed only as
+/// fast as the push ramps (measured: the drawer crept at 8 mm/s, below the slide-rate
+/// threshold), and a tipping object is held back by the rotational stiffness. During a probe
+/// the stiffness is nearly zero, so a hand moves at e / D; the small K that remains pulls a
+/// hand back to its reference over D / K ≥ 10 s, so that sensor bias cannot walk it away.
+/// - Tilt/slide push: D = 200 N·s/m, so 5 N over friction slides the object at 0.025 m/s,
+///   above the slide-rate threshold. Against the grasp (k_g = 2e4 N/m, c_g = 300 N·s/m, see
+///   haul-sim's grasp) ζ = (D + c_g) / (2 √(k_g M)) = 500 / 894 = 0.56.
+/// - Leaving-floor pull: D = 800 N·s/m. The test is on force slopes, and with D = 200 the wrist
+///   z-force rang by ±0.6 N (measured on the speaker cabinet), which made the 0.15 s slope ratio
+///   drop below 0.3 at 2.5 N into the ramp ("lifted" on a 14 kg object); at 800 it is smooth
+///   to ±0.1 N. The hands then follow a lifted object up at e / D (mm/s), enough: saturation is
+///   a force test.
+/// - Rotation: ζ = (D + c_g) / (2 √(k_g M)) = 50 / (2 √(500 · 5)) = 0.5.
+pub fn probe_impedance(damping_n_s_m: f64) -> ImpedanceParams {
+    let t = AxisImpedance {
+        mass: 10.0,
+        damping: damping_n_s_m,
+        stiffness: 20.0,
+    };
+    let r = AxisImpedance {
+        mass: 5.0,
+        damping: 50.0,
+        stiffness: 5.0,
+    };
+    ImpedanceParams {
+        axes: [t, t, t, r, r, r],
+        dt_s: 0.001,
+    }
 }
 
 impl Default for MissionConfig {
@@ -50,6 +90,8 @@ impl Default for MissionConfig {
             leaving_floor: LeavingFloorConfig::default(),
             // 0.4 rad inward, level: reach measured in `reaching_convention`'s doc.
             hand_convention: reaching_convention(0.4, 0.0),
+            lift_probe_impedance: probe_impedance(800.0),
+            push_probe_impedance: probe_impedance(200.0),
         }
     }
 }

@@ -210,6 +210,18 @@ impl Leaf<MissionContext> for Grip {
             return Status::Success;
         }
         if done {
+            if self.held_since_s.is_none() {
+                // The grasp spring closes at the measured hand pose while the servos still
+                // converge on the commanded one: a few tenths of a millimetre against the
+                // grasp's stiffness is tens of newtons of squeeze. Impedance on with a zero
+                // target (eq. 27) lets the hands give way to it during the settle time, so a
+                // probe starts from a relaxed grasp.
+                for s in Side::BOTH {
+                    if let Err(e) = ctx.user().controller.set_impedance(s, true) {
+                        return fail(ctx, "grasp", e.to_string());
+                    }
+                }
+            }
             let since = *self.held_since_s.get_or_insert(ctx.now_s());
             return if ctx.now_s() - since >= GRASP_SETTLE_S {
                 Status::Success

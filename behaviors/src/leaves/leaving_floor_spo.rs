@@ -60,7 +60,7 @@ impl LeavingFloorSpo {
                     PortType::Float,
                     "upward force ramp per hand, N/s (quasi-static)",
                 )
-                .with_default(Value::Float(4.0)),
+                .with_default(Value::Float(6.0)),
                 PortSpec::output("verdict", PortType::String, "lifted or still")
                     .with_default_key("lf_verdict"),
                 PortSpec::output(
@@ -107,7 +107,9 @@ impl LeavingFloorSpo {
         m.controller.hold();
         for s in Side::BOTH {
             let c = &mut m.controller;
-            c.set_impedance(s, true).map_err(|e| e.to_string())?;
+            // Compliant while probing, so that the hands follow the object up (eq. 16).
+            c.set_impedance_gains(s, m.config.lift_probe_impedance)
+                .map_err(|e| e.to_string())?;
             // The target is the pull only, no preload: a preload in f_trg moves the CoM through
             // eq. (28) for a force the object does not exert (measured: 0.14 m of waist sway
             // on the cupboard when the grasp's transient was taken into the target).

@@ -4,6 +4,8 @@
 //!   strategies, robot-derived thresholds, record); the runner steps it between ticks.
 //! * [`hands`]: `reach`, `grasp`, `release`.
 //! * [`leaving_floor_spo`], [`tilt_slide_spo`]: the two SPOs of Sec. III.
+//! * [`key_motion_spo`]: the generic key-motion SPO (eqs. 6-9) for any probe named in the
+//!   strategies' YAML.
 //! * [`choice`]: `strategy_for_verdict`, `select_grasp_point`, `mission_failure`,
 //!   `strings_equal`.
 //! * [`execute_strategy`]: eq. (1) motion -> hand poses -> controller, estimator on.
@@ -17,6 +19,7 @@ pub mod context;
 pub mod execute_strategy;
 pub mod geometry;
 pub mod hands;
+pub mod key_motion_spo;
 pub mod leaving_floor_spo;
 pub mod record;
 pub mod tilt_slide_spo;

@@ -13,13 +13,16 @@ use std::rc::Rc;
 use haul_engine::{
     In, Leaf, LeafKind, LeafSpec, Out, PortIndex, PortSpec, PortType, Status, TickCtx, Value,
 };
-use nalgebra::{Point3, Vector3};
+use nalgebra::Vector3;
 
 use crate::leaves::context::MissionContext;
 use crate::leaves::fail;
 use crate::leaves::geometry::hand_pitch_rad;
+use crate::leaves::key_motion_spo::{
+    both_hands_limit_n, both_settled, grasp_height_m, restart_impedance, unload_on_halt,
+};
 use crate::leaves::record::VerdictRecord;
-use crate::robot_io::{Side, Wrench};
+use crate::robot_io::Wrench;
 use crate::spo::{TiltSlideDetector, TiltSlideThresholds};
 
 /// Ramp used to take the push off after the verdict, s (see `Controller::set_target_force`).
@@ -118,9 +121,7 @@ impl TiltSlideSpo {
         }
         let now = ctx.now_s();
         let m = ctx.user();
-        let floor = m.object.pose() * Point3::new(0.0, 0.0, m.object.bottom_z_m());
-        let p = &m.controller.state().hand_pose;
-        let h = 0.5 * (p[0].translation.z + p[1].translation.z) - floor.z;
+        let h = grasp_height_m(m);
         let th = m.tilt_slide_thresholds(h).map_err(|e| e.to_string())?;
         let thresholds = TiltSlideThresholds {
             x_h_th_m: th.x_threshold_m,
@@ -131,26 +132,21 @@ impl TiltSlideSpo {
             .map_err(|e| e.to_string())?;
         // The object pushes each hand back: r = -x (robot_io sign).
         let back = Vector3::new(-1.0, 0.0, 0.0);
-        let f_lim = m
-            .push_force_limit_n(Side::Left, back)
-            .map_err(|e| e.to_string())?
-            .min(
-                m.push_force_limit_n(Side::Right, back)
-                    .map_err(|e| e.to_string())?,
-            );
+        let f_lim = both_hands_limit_n(m, back, MissionContext::push_force_limit_n)?;
         // Take over any impedance offset left by an earlier leaf into the reference before
         // restarting impedance from a zero offset: no jump of the hands (a jump of a millimetre
         // or two overloads the grasp, measured: the sim's 150 N grip limit).
-        m.controller.hold();
-        for s in Side::BOTH {
-            let c = &mut m.controller;
-            c.set_impedance(s, true).map_err(|e| e.to_string())?;
-            // The push only, no preload (see leaving_floor_spo: a preload in f_trg moves the CoM).
-            let target = Wrench {
-                force: back * f_lim,
-                torque: Vector3::zeros(),
-            };
-            c.set_target_force(s, target, f_lim / rate)
+        // The push only, no preload (see leaving_floor_spo: a preload in f_trg moves the CoM).
+        let target = Wrench {
+            force: back * f_lim,
+            torque: Vector3::zeros(),
+        };
+        restart_impedance(&mut m.controller, target, f_lim / rate)?;
+        // Compliant while pushing, so that the hands follow a sliding or tipping object
+        // (eq. 16; see `leaves::context::probe_impedance`).
+        for s in crate::robot_io::Side::BOTH {
+            m.controller
+                .set_impedance_gains(s, m.config.push_probe_impedance)
                 .map_err(|e| e.to_string())?;
         }
         let (x0, _) = hands_signal(m);
@@ -181,18 +177,14 @@ impl TiltSlideSpo {
         };
         let m = ctx.user();
         if run.unloading {
-            let c = &m.controller;
-            return Ok(
-                if c.force_settled(Side::Left) && c.force_settled(Side::Right) {
-                    Status::Success
-                } else {
-                    Status::Running
-                },
-            );
+            return Ok(if both_settled(&m.controller) {
+                Status::Success
+            } else {
+                Status::Running
+            });
         }
         let (x, th) = hands_signal(m);
-        let settled =
-            m.controller.force_settled(Side::Left) && m.controller.force_settled(Side::Right);
+        let settled = both_settled(&m.controller);
         if settled && run.limit_reached_s.is_none() {
             run.limit_reached_s = Some(now);
         }
@@ -224,15 +216,7 @@ impl TiltSlideSpo {
         });
         // Hold the hands where they are commanded now (offset included), restart impedance
         // from a zero offset on that reference, and take the push off.
-        m.controller.hold();
-        for s in Side::BOTH {
-            m.controller
-                .set_impedance(s, true)
-                .map_err(|e| e.to_string())?;
-            m.controller
-                .set_target_force(s, Wrench::default(), UNLOAD_RAMP_S)
-                .map_err(|e| e.to_string())?;
-        }
+        restart_impedance(&mut m.controller, Wrench::default(), UNLOAD_RAMP_S)?;
         run.unloading = true;
         ctx.write(&self.verdict_out, Rc::from(v.verdict.as_str()))
             .map_err(|e| e.to_string())?;
@@ -264,11 +248,6 @@ impl Leaf<MissionContext> for TiltSlideSpo {
 
     fn on_halted(&mut self, ctx: &mut TickCtx<'_, MissionContext>) {
         self.run = None;
-        let c = &mut ctx.user().controller;
-        c.hold();
-        for s in Side::BOTH {
-            let _ = c.set_impedance(s, true);
-            let _ = c.set_target_force(s, Wrench::default(), UNLOAD_RAMP_S);
-        }
+        unload_on_halt(&mut ctx.user().controller, UNLOAD_RAMP_S);
     }
 }

@@ -57,6 +57,25 @@ pub struct LeavingFloorConfig {
     pub tracking_ratio: f64,
     /// Minimum rate of the commanded sum for the ratio to be meaningful, N/s (default 0.5).
     pub min_command_rate_n_s: f64,
+    /// Mean command per hand below which the test neither arms nor saturates, N (default 2.0).
+    /// At the foot of the ramp the command rises at a small fraction of its final rate, and
+    /// the hands' settling after the grasp moves the reading by tenths of a newton: measured,
+    /// that fired "lifted" on the 18 kg tool cart 0.08 N into the ramp. An object whose
+    /// weight is under twice this (0.4 kg) would lift before the test arms: out of scope.
+    pub min_force_n: f64,
+    /// Gap between the commanded and the measured sums the saturation test also needs, N
+    /// (default 1.5). The wrist z-force dips by up to 0.6 N per hand for about 0.05 s now and
+    /// then while the reaction follows the command (measured on the speaker cabinet and the
+    /// cupboard), enough to drop one window's slope ratio; tracking lags the command by up to
+    /// 0.5 N on the sum. After a real saturation the sums part at the ramp rate (12 N/s at the
+    /// leaf's default 6 N/s per hand), so 1.5 N is reached 0.125 s after it, about when the
+    /// slope test fires (0.096 s + the confirmation).
+    pub min_gap_n: f64,
+    /// Consecutive samples that must pass the saturation test, (default 3: 20 ms of the 10 ms
+    /// tree tick after the first). A dip of the reading lasts about 50 ms and is followed by a
+    /// catch-up whose slope ratio is above 1, so a dip rarely passes three samples in a row
+    /// together with the gap test, while a real saturation passes every sample from then on.
+    pub confirm_samples: u32,
 }
 
 impl Default for LeavingFloorConfig {
@@ -66,6 +85,9 @@ impl Default for LeavingFloorConfig {
             saturation_ratio: 0.3,
             tracking_ratio: 0.7,
             min_command_rate_n_s: 0.5,
+            min_force_n: 2.0,
+            min_gap_n: 1.5,
+            confirm_samples: 3,
         }
     }
 }
@@ -106,6 +128,8 @@ pub struct LeavingFloorDetector {
     cmd: SlopeWindow,
     meas: SlopeWindow,
     armed: bool,
+    /// Consecutive samples that passed the saturation test.
+    saturated_samples: u32,
     last_t_s: Option<f64>,
     verdict: Option<LeavingFloorVerdict>,
 }
@@ -123,6 +147,10 @@ impl LeavingFloorDetector {
             && c.window_s > 0.0
             && c.min_command_rate_n_s.is_finite()
             && c.min_command_rate_n_s > 0.0
+            && c.min_force_n.is_finite()
+            && c.min_force_n >= 0.0
+            && c.min_gap_n.is_finite()
+            && c.min_gap_n >= 0.0
             && c.saturation_ratio > 0.0
             && c.saturation_ratio < c.tracking_ratio
             && c.tracking_ratio <= 1.0;
@@ -155,6 +183,7 @@ impl LeavingFloorDetector {
             cmd: SlopeWindow::new(c.window_s),
             meas: SlopeWindow::new(c.window_s),
             armed: false,
+            saturated_samples: 0,
             last_t_s: None,
             verdict: None,
         })
@@ -186,11 +215,20 @@ impl LeavingFloorDetector {
         self.meas.push(t_s, measured_n[0] + measured_n[1]);
         if let (Some(bc), Some(bm)) = (self.cmd.slope(), self.meas.slope())
             && bc >= self.config.min_command_rate_n_s
+            && 0.5 * (command_n[0] + command_n[1]) >= self.config.min_force_n
         {
             let ratio = bm / bc;
+            let gap_n = (command_n[0] + command_n[1]) - (measured_n[0] + measured_n[1]);
             if ratio >= self.config.tracking_ratio {
                 self.armed = true;
-            } else if self.armed && ratio < self.config.saturation_ratio {
+            }
+            if self.armed && ratio < self.config.saturation_ratio && gap_n >= self.config.min_gap_n
+            {
+                self.saturated_samples += 1;
+            } else {
+                self.saturated_samples = 0;
+            }
+            if self.saturated_samples >= self.config.confirm_samples.max(1) {
                 self.verdict = Some(LeavingFloorVerdict {
                     outcome: LeavingFloorOutcome::Lifted,
                     verdict: self.lift_verdict.clone(),

@@ -438,6 +438,21 @@ impl Controller {
         Ok(())
     }
 
+    /// Starts eq. (27) on a hand with its own gains (e.g. a probe's compliant ones), from a
+    /// zero offset; the period is the loop's. [`Controller::set_impedance`] restarts it with
+    /// the configured gains.
+    pub fn set_impedance_gains(
+        &mut self,
+        side: Side,
+        mut params: ImpedanceParams,
+    ) -> Result<(), ControlError> {
+        params.dt_s = self.config.dt_s;
+        self.impedance[side.index()] = Some(
+            HandImpedance::new(params).map_err(|e| ControlError::BadConfig(format!("{e:?}")))?,
+        );
+        Ok(())
+    }
+
     /// Starts eq. (29) on a hand along the operational direction `direction` (world), from the
     /// hand's current target force; `None` stops it (the target stays where it got to).
     pub fn set_estimator(
