@@ -47,6 +47,12 @@ CATALOG = [
      (0.30, 0.25, 0.90), [("low", 0.70), ("high", 0.85)], 14.0, 0.7, False),
     ("pc_case", "Tower PC case on carpet", "pivot",
      (0.45, 0.25, 0.72), [("top", 0.68)], 9.0, 0.8, False),
+    # Tumbled by trees/tumble.yaml: tipped over its far bottom edge past the balance angle
+    # atan(0.04 / 0.55) = 4.2 deg, then released. 8 kg: not liftable, and heavy enough that
+    # the leaving-floor probe's 2 x 20 N up at x = +0.02 m (0.06 m ahead of the back edge,
+    # 2.4 N m) cannot tip it backwards against m g x 0.04 m = 3.1 N m.
+    ("panel", "Framed plywood partition panel: tall, thin, 8 kg (tumbled by trees/tumble.yaml)", "pivot",
+     (0.08, 0.40, 1.10), [("low", 0.80), ("high", 0.95)], 8.0, 0.4, False),
 ]
 
 

@@ -90,8 +90,11 @@ pub fn run<C>(
             .map_err(|e| format!("the world failed at t = {next} s: {e}"))?;
         k += 1;
     };
+    let extra = world.report();
     if let Some(w) = trace {
         write_events(tree, w).map_err(|e| format!("cannot write the trace: {e}"))?;
+        write_spo_events(&extra, opts.dt_s, w)
+            .map_err(|e| format!("cannot write the trace: {e}"))?;
     }
     let strategy = match tree.blackboard().get_by_name("strategy") {
         Some(Value::Str(s)) => Some(s.to_string()),
@@ -108,8 +111,43 @@ pub fn run<C>(
         ticks: tree.tick_count(),
         fell: world.fell(),
         strategy,
-        extra: world.report(),
+        extra,
     })
+}
+
+/// Writes one `spo` trace line per entry of the world's `spo` summary field (the SPO verdicts
+/// timed against the simulator's ground truth, see `docs/trace-format.md`). They come after
+/// the last tick's events: the world times a verdict from its record at the end of the run.
+/// `tick` is the tick of the verdict time (`t = (tick - 1) * dt_s`).
+fn write_spo_events(
+    extra: &Map<String, Json>,
+    dt_s: f64,
+    out: &mut dyn Write,
+) -> std::io::Result<()> {
+    let Some(Json::Array(entries)) = extra.get("spo") else {
+        return Ok(());
+    };
+    for e in entries {
+        let Json::Object(fields) = e else { continue };
+        let t = fields.get("time_s").and_then(Json::as_f64);
+        let mut line = Map::new();
+        line.insert("event".into(), json!("spo"));
+        line.insert(
+            "tick".into(),
+            t.map_or(Json::Null, |t| json!((t / dt_s).round() as u64 + 1)),
+        );
+        line.insert("t".into(), t.map_or(Json::Null, |t| json!(t)));
+        for k in ["probe", "verdict", "start_s", "event_s", "latency_s"] {
+            line.insert(k.into(), fields.get(k).cloned().unwrap_or(Json::Null));
+        }
+        line.insert(
+            "physical_event".into(),
+            fields.get("event").cloned().unwrap_or(Json::Null),
+        );
+        serde_json::to_writer(&mut *out, &Json::Object(line))?;
+        out.write_all(b"\n")?;
+    }
+    Ok(())
 }
 
 impl Outcome {

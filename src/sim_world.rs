@@ -5,19 +5,25 @@
 //! every controller service ([`MissionContext::control_period`]), command the robot, step the
 //! physics. The tree's leaves see only the [`MissionContext`]; the object's physics stays in
 //! `haul-sim`.
+//!
+//! The world also keeps what the leaves must not see: the object's ground-truth motion every
+//! control period ([`ObjectSample`]). From it the summary reports, for every SPO verdict, when the
+//! physical event the verdict names happened and how long after it the verdict came (paper
+//! result 6, issue 4: at most 0.2 s), see [`SpoLatency`].
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use haul_behaviors::control::controller::{Controller, ControllerConfig};
+use haul_behaviors::leaves::VerdictRecord;
 use haul_behaviors::leaves::context::{MissionConfig, MissionContext};
 use haul_behaviors::model::RobotModel;
 use haul_behaviors::registry::register_robot_leaves;
 use haul_behaviors::robot_io::Robot;
 use haul_behaviors::strategy::StrategySet;
 use haul_engine::{Registry, RegistryError};
-use haul_sim::{ObjectSource, World as SimWorldState, WorldConfig};
-use nalgebra::Isometry3;
+use haul_sim::{ObjectSource, ObjectTruth, World as SimWorldState, WorldConfig};
+use nalgebra::{Isometry3, Vector3};
 use serde_json::{Map, Value, json};
 
 use crate::sim_robot::SimRobot;
@@ -42,6 +48,182 @@ pub struct SimWorld {
     robot: SimRobot,
     ctx: MissionContext,
     object_start: Option<Isometry3<f64>>,
+    /// The object's ground truth, one sample per control period from t = 0 (metrics only).
+    object_samples: Vec<ObjectSample>,
+    /// Highest lowest-corner height over the run, m (`object_max_lift_m`).
+    max_lowest_corner_z_m: f64,
+}
+
+/// A verdict lies about the physics if the object did not move so: the thresholds below say
+/// when it did, from ground truth. Each sits well above what the sim shows of an object at rest
+/// and well below what the probes need to decide, so the event time is the onset of the motion,
+/// not the noise floor nor the verdict's own threshold. At rest under the grasp (measured on
+/// the garbage box and the drawer, the seconds before each probe): the floor reaction jitters
+/// by 0.05 % of its value, the pose by under 1 µm and 1e-6 rad (rapier's resting penetration
+/// is a steady 30-50 µm).
+///
+/// Lifted (the paper's "saturation", Sec. III-C): the floor reaction on the object fell below
+/// this fraction of its value at the probe start (the hands then carry the whole weight; 1 % is
+/// 20x the resting jitter and, on the garbage box's ramp, within 10 ms of the reaction reaching
+/// zero), or every corner rose [`LIFT_EVENT_M`] since the probe started.
+pub const LIFT_EVENT_FLOOR_FRACTION: f64 = 0.01;
+/// Lifted, geometrically: the lowest corner rose more than 1 mm (the lowest corner is the last
+/// to leave the floor). A quasi-static lift probe stops at the saturation, so the object has
+/// risen only a few tenths of a millimetre at the verdict (measured: 0.18 mm on the garbage box)
+/// and the force criterion above comes first; this one covers a lift that jumps.
+pub const LIFT_EVENT_M: f64 = 0.001;
+/// Tilt onset: the object's z axis turned more than 0.002 rad from its direction at the probe
+/// start (0.1°: at the catalog's grasp heights of 0.65-1.0 m, 1.3-2 mm of hand motion, a tenth
+/// of the eq. (20) threshold θ_h,th).
+pub const TILT_EVENT_RAD: f64 = 0.002;
+/// Slide onset: the object frame's origin (the centre of its footprint) moved more than 0.5 mm
+/// horizontally while the tilt stayed under [`TILT_EVENT_RAD`]. A pure tilt about a bottom edge
+/// moves that origin horizontally by only c (1 - cos θ) (c = the origin's distance from the
+/// edge, at most 0.3 m in the catalog: 0.6 µm at 0.002 rad), so 0.5 mm is a slide; it is 500
+/// times the at-rest jitter. (With 2 mm, the slide verdicts came 15-34 ms *before* the event:
+/// the probe sees the hands speed up while the object has moved about a millimetre.)
+pub const SLIDE_EVENT_M: f64 = 0.0005;
+
+/// One ground-truth sample of the object (world frame, robot_io axes).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ObjectSample {
+    /// Sim time, s.
+    pub time_s: f64,
+    /// Object frame origin, m.
+    pub origin_m: Vector3<f64>,
+    /// The object's z axis in the world.
+    pub up: Vector3<f64>,
+    /// Lowest z of any box corner, m.
+    pub lowest_corner_z_m: f64,
+    /// Normal force of the floor on the object, N.
+    pub floor_normal_force_n: f64,
+}
+
+impl ObjectSample {
+    fn from_truth(time_s: f64, o: &ObjectTruth) -> Self {
+        ObjectSample {
+            time_s,
+            origin_m: o.pose.translation.vector,
+            up: o.pose.rotation * Vector3::z(),
+            lowest_corner_z_m: o.lowest_corner_z_m,
+            floor_normal_force_n: o.floor.normal_force_n,
+        }
+    }
+}
+
+/// The physical event an SPO verdict claims.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PhysicalEvent {
+    /// The object left the floor (verdict `lifted`; the reaction force saturates then).
+    Lift,
+    /// The object started to tilt (verdict `tilt`).
+    Tilt,
+    /// The object started to slide (verdict `slide`).
+    Slide,
+}
+
+impl PhysicalEvent {
+    /// The event a verdict label names; `None` for `still` (nothing happened) and for labels
+    /// of other probes.
+    pub fn for_verdict(verdict: &str) -> Option<Self> {
+        match verdict {
+            "lifted" => Some(PhysicalEvent::Lift),
+            "tilt" => Some(PhysicalEvent::Tilt),
+            "slide" => Some(PhysicalEvent::Slide),
+            _ => None,
+        }
+    }
+
+    /// Its name in the summary and the trace.
+    pub fn name(self) -> &'static str {
+        match self {
+            PhysicalEvent::Lift => "lift",
+            PhysicalEvent::Tilt => "tilt",
+            PhysicalEvent::Slide => "slide",
+        }
+    }
+
+    /// Whether `s` shows this event relative to `s0`, the sample at the probe start.
+    fn seen(self, s0: &ObjectSample, s: &ObjectSample) -> bool {
+        let tilt_rad = s0.up.angle(&s.up);
+        match self {
+            PhysicalEvent::Lift => {
+                s.floor_normal_force_n < LIFT_EVENT_FLOOR_FRACTION * s0.floor_normal_force_n
+                    || s.lowest_corner_z_m - s0.lowest_corner_z_m > LIFT_EVENT_M
+            }
+            PhysicalEvent::Tilt => tilt_rad > TILT_EVENT_RAD,
+            PhysicalEvent::Slide => {
+                let d = s.origin_m - s0.origin_m;
+                d.x.hypot(d.y) > SLIDE_EVENT_M && tilt_rad <= TILT_EVENT_RAD
+            }
+        }
+    }
+}
+
+/// An SPO verdict timed against the ground truth.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SpoLatency {
+    /// The verdict as the leaf recorded it.
+    pub verdict: VerdictRecord,
+    /// The event the verdict names (`None` for `still`).
+    pub event: Option<PhysicalEvent>,
+    /// Sim time of the first sample after the probe start that shows the event, s; `None` if
+    /// there is no event to look for or the object never moved so before the next probe.
+    pub event_s: Option<f64>,
+    /// `verdict.time_s - event_s`, s (negative: the verdict came before the physics).
+    pub latency_s: Option<f64>,
+}
+
+impl SpoLatency {
+    /// The summary entry: probe, verdict, start_s, time_s, event, event_s, latency_s, values.
+    pub fn to_json(&self) -> Value {
+        let v = &self.verdict;
+        let values: Map<String, Value> = v
+            .values
+            .iter()
+            .map(|(k, x)| (k.clone(), json!(x)))
+            .collect();
+        json!({
+            "probe": v.probe,
+            "verdict": v.verdict,
+            "start_s": v.start_s,
+            "time_s": v.time_s,
+            "event": self.event.map(PhysicalEvent::name),
+            "event_s": self.event_s,
+            "latency_s": self.latency_s,
+            "values": values,
+        })
+    }
+}
+
+/// Times every verdict against `samples` (ascending in time). A verdict's event is looked for
+/// from its probe's start up to the next verdict's probe start (or the end of the record).
+pub fn spo_latencies(verdicts: &[VerdictRecord], samples: &[ObjectSample]) -> Vec<SpoLatency> {
+    verdicts
+        .iter()
+        .enumerate()
+        .map(|(i, v)| {
+            let event = PhysicalEvent::for_verdict(&v.verdict);
+            let end_s = verdicts.get(i + 1).map_or(f64::INFINITY, |n| n.start_s);
+            let event_s = event.and_then(|e| {
+                // The sample at the probe start is the reference (1e-9 s: times are sums of the
+                // 1 ms period, the start a multiple of the 10 ms tick).
+                let from = samples.partition_point(|s| s.time_s < v.start_s - 1e-9);
+                let s0 = samples.get(from)?;
+                samples[from..]
+                    .iter()
+                    .take_while(|s| s.time_s < end_s - 1e-9)
+                    .find(|s| e.seen(s0, s))
+                    .map(|s| s.time_s)
+            });
+            SpoLatency {
+                verdict: v.clone(),
+                event,
+                event_s,
+                latency_s: event_s.map(|t| v.time_s - t),
+            }
+        })
+        .collect()
 }
 
 /// `--object` names a catalog entry (`drawer`) or, when it looks like a path, an object file.
@@ -95,12 +277,17 @@ fn build(root: &Path, object: &str, seed: u64) -> Result<SimWorld, String> {
     let mut robot = robot;
     let frame = robot.read();
     ctx.control_period(&frame).map_err(|e| e.to_string())?;
-    let object_start = robot.world().ground_truth().object.map(|o| o.pose);
-    Ok(SimWorld {
+    let truth = robot.world().ground_truth();
+    let object_start = truth.object.as_ref().map(|o| o.pose);
+    let mut world = SimWorld {
         robot,
         ctx,
         object_start,
-    })
+        object_samples: Vec::new(),
+        max_lowest_corner_z_m: 0.0,
+    };
+    world.observe(truth.time_s, truth.object.as_ref());
+    Ok(world)
 }
 
 impl WorldHook for SimHook {
@@ -122,6 +309,22 @@ impl WorldHook for SimHook {
     }
 }
 
+impl SimWorld {
+    /// Records the object's ground truth at `time_s` (metrics only, never for the leaves).
+    fn observe(&mut self, time_s: f64, object: Option<&ObjectTruth>) {
+        if let Some(o) = object {
+            self.object_samples
+                .push(ObjectSample::from_truth(time_s, o));
+            self.max_lowest_corner_z_m = self.max_lowest_corner_z_m.max(o.lowest_corner_z_m);
+        }
+    }
+
+    /// Every SPO verdict so far, timed against the ground truth.
+    pub fn spo_latencies(&self) -> Vec<SpoLatency> {
+        spo_latencies(&self.ctx.record.verdicts, &self.object_samples)
+    }
+}
+
 impl World<MissionContext> for SimWorld {
     fn context(&mut self) -> &mut MissionContext {
         &mut self.ctx
@@ -136,7 +339,9 @@ impl World<MissionContext> for SimWorld {
             self.robot
                 .command_and_step(&cmd)
                 .map_err(|e| e.to_string())?;
-            if self.fell() {
+            let truth = self.robot.world().ground_truth();
+            self.observe(truth.time_s, truth.object.as_ref());
+            if truth.fell {
                 break;
             }
         }
@@ -148,7 +353,9 @@ impl World<MissionContext> for SimWorld {
     }
 
     /// Ground truth for the summary (metrics, never seen by the leaves): how far the object
-    /// moved and turned.
+    /// moved and turned, how high it was raised (`object_max_lift_m`: the highest lowest-corner
+    /// height over the run, so a lift that ends set down still shows), and every SPO verdict
+    /// timed against the physical event (`spo`, see [`SpoLatency::to_json`]).
     fn report(&self) -> Map<String, Value> {
         let mut m = Map::new();
         let truth = self.robot.world().ground_truth();
@@ -160,7 +367,20 @@ impl World<MissionContext> for SimWorld {
                 "object_lift_m".into(),
                 json!(now.lowest_corner_z_m.max(0.0)),
             );
+            m.insert(
+                "object_max_lift_m".into(),
+                json!(self.max_lowest_corner_z_m.max(0.0)),
+            );
         }
+        m.insert(
+            "spo".into(),
+            Value::Array(
+                self.spo_latencies()
+                    .iter()
+                    .map(SpoLatency::to_json)
+                    .collect(),
+            ),
+        );
         m.insert(
             "notes".into(),
             json!(

@@ -3,6 +3,7 @@
 # push (slide) and pivot (tilt). The strategy names come from the strategies' YAML key motions
 # (trees/strategies/*.yaml), so `strategy_for_verdict` maps a verdict to its strategy.
 # Run with a MissionContext (behaviors::leaves); the runner reports {strategy}.
+include: [lib/probe.yaml]   # the Probe subtree (decide.yaml runs it alone)
 main_tree: Carry
 trees:
   Carry:
@@ -12,34 +13,6 @@ trees:
         - subtree: {tree: Probe, ports: {strategy: "{strategy}", probe_grasp: "{probe_grasp}"}}
         - subtree: {tree: Execute, ports: {strategy: "{strategy}", probe_grasp: "{probe_grasp}"}}
         - release
-
-  # Grasp where lifting would (nearest the shape's centre, Sec. III-D 2), then probe in priority
-  # order. Both probes use that grasp: the catalog's statics give every grasp pair the same
-  # first motion (objects/generate_catalog.py), and a pull near the top of a tall object rocks
-  # it, which dips the reaction force the leaving-floor test watches (measured: the speaker
-  # cabinet gripped at 0.85 m of its 0.90 m read as "lifted" at 4 N).
-  Probe:
-    sequence:
-      name: probe
-      children:
-        - select_grasp_point: {strategy: lift, grasp: "{probe_grasp}"}
-        - reach: {grasp: "{probe_grasp}"}
-        - grasp
-        - fallback:
-            name: decide
-            children:
-              - sequence:
-                  name: leaving_floor
-                  children:
-                    - leaving_floor_spo: {verdict: "{lf_verdict}", saturation_n: "{saturation_n}"}
-                    - strategy_for_verdict: {probe: leaving_floor, verdict: "{lf_verdict}", strategy: "{strategy}"}
-              - sequence:
-                  name: tilt_slide
-                  children:
-                    - tilt_slide_spo: {verdict: "{ts_verdict}", x_h_m: "{x_h_m}", theta_h_rad: "{theta_h_rad}"}
-                    - strategy_for_verdict: {probe: tilt_slide, verdict: "{ts_verdict}", strategy: "{strategy}"}
-              - mission_failure:
-                  reason: "still everywhere: the object neither left the floor up to f_z,th nor tilted or slid up to the push limit"
 
   # Grasp where the strategy wants (Sec. III-D 2), then execute; a motion error re-grasps and
   # resumes from where the object is believed to be (at most 3 attempts). A hand separation

@@ -11,9 +11,10 @@ use haul_behaviors::leaves::key_motion_spo::{
     HandMotionEstimate, KeyMotionProbe, Observed, hand_target_force, hands_displacement,
     is_lift_direction, parse_observed, probe_params,
 };
+use haul_behaviors::registry::robot_registry;
 use haul_behaviors::spo::TiltSlideConfig;
 use haul_behaviors::strategy::{Params, StrategySet};
-use haul_engine::Value;
+use haul_engine::{Loader, Value};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use std::path::{Path, PathBuf};
 use std::rc::Rc;
@@ -276,10 +277,7 @@ key_motion:
   rate: { v: ["*", "*", "*", "*", "*", ">$betadot_th"] }
   displacement: { v: ["*", "*", "*", "*", "*", ">0.05"] }
 grasp: highest
-motion:
-  cycles: 1
-  steps:
-    - hold: { duration_s: 0.5 }
+motion: { cycles: 1, steps: [ { rotate: { about: left_front_corner, axis: vertical, angle_rad: 0.25, duration_s: 1.5 } } ] }
 "#,
     )
     .unwrap();
@@ -311,4 +309,32 @@ fn a_yaml_only_probe_matches_its_new_pattern() {
         tilt(after_onset(t, 0.05))
     });
     assert_eq!((v.as_str(), s.as_deref()), ("tilt", Some("pivot")));
+}
+
+#[test]
+fn the_leaf_is_registered_and_its_trees_load() {
+    let reg = robot_registry().unwrap();
+    let spec = reg
+        .leaves()
+        .find(|s| s.name == "key_motion_spo")
+        .expect("registered");
+    assert!(spec.ports.iter().all(|p| !p.doc.is_empty()));
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
+    for tree in [
+        "tests/trees/key_motion_tilt_slide.yaml",
+        "tests/trees/key_motion_leaving_floor.yaml",
+    ] {
+        if let Err(e) = Loader::new(&reg).load_file(&root.join(tree)) {
+            panic!("{tree} does not load: {e}");
+        }
+    }
+    // A mistyped port is a load error, located.
+    let bad = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("key_motion_bad.yaml");
+    std::fs::write(
+        &bad,
+        "sequence: [grasp, {key_motion_spo: {probe: tilt_slide, push_n: 30}}]\n",
+    )
+    .unwrap();
+    let err = Loader::new(&reg).load_file(&bad).unwrap_err().to_string();
+    assert!(err.contains("push_n"), "{err}");
 }

@@ -25,7 +25,7 @@ impl Noise {
 }
 
 const DT: f64 = 0.01; // the tree tick, s
-const RAMP: f64 = 2.0; // commanded force rate per hand, N/s (20 N in 10 s: quasi-static)
+const RAMP: f64 = 6.0; // commanded force rate per hand, N/s (the leaf's default; 20 N in 3.3 s)
 const TAU: f64 = 0.05; // lag of the force-controlled reaction, s
 const NOISE: f64 = 0.05; // per-hand force noise amplitude, N
 
@@ -73,11 +73,14 @@ fn garbage_box_saturates_at_5_n_per_hand() {
         v.time_s, v.measured_n
     );
     // Never before the event; at most 0.2 s after (issue 4 result 6). The module doc's bound:
-    // 0.106 s without noise; with noise, at most one window (0.15 s) plus one tick, since a
-    // window entirely after the kink holds only noise, whose slope (σ 0.33 N/s here) is far
-    // below 0.3 x the 4 N/s commanded rate.
+    // the slope test fires 0.096 s after the kink without noise, the 1.5 N gap on the sums is
+    // reached sooner (0.6 N of lag, 2 RAMP τ, plus 12 N/s after the kink: 0.075 s), and the
+    // test must hold for `confirm_samples` = 3 ticks. With noise, at most one window (0.15 s)
+    // plus the two further confirming ticks plus one tick, since a window entirely after the
+    // kink holds only noise, whose slope (σ 0.33 N/s here) is far below 0.3 x the 12 N/s
+    // commanded rate.
     assert!(
-        latency > 0.0 && latency <= 0.15 + DT + 1e-9,
+        latency > 0.0 && latency <= 0.15 + 3.0 * DT + 1e-9,
         "latency {latency}"
     );
     // After saturation the reading is f_sat plus noise: within the noise amplitude.
@@ -105,8 +108,8 @@ fn drawer_does_not_saturate_within_20_n() {
     assert_eq!(v.outcome, LeavingFloorOutcome::Still);
     assert_eq!(v.verdict, "still");
     assert!(v.strategy.is_none());
-    // The command reaches 20 N at t = 10 s (one tick of rounding allowed).
-    assert!((v.time_s - 10.0).abs() <= DT + 1e-9, "{}", v.time_s);
+    // The command reaches 20 N at t = 20 / RAMP (one tick of rounding allowed).
+    assert!((v.time_s - 20.0 / RAMP).abs() <= DT + 1e-9, "{}", v.time_s);
     assert!(v.command_n[0] >= 20.0);
     assert!(d.armed());
 }
@@ -128,8 +131,10 @@ fn start_up_lag_is_not_taken_for_saturation() {
     }
     let v = verdict.unwrap();
     assert_eq!(v.outcome, LeavingFloorOutcome::Lifted);
-    // 12 N is reached at 6.4 s: the verdict is after that, not in the first 0.4 s.
-    assert!(v.time_s > 6.4 && v.time_s <= 6.6, "{}", v.time_s);
+    // 12 N is reached at (12 + 0.8) / RAMP: the verdict is after that (within the latency
+    // bound of the garbage-box test), not in the first 0.4 s.
+    let t12 = 12.8 / RAMP;
+    assert!(v.time_s > t12 && v.time_s <= t12 + 0.15 + 3.0 * DT, "{}", v.time_s);
 }
 
 #[test]

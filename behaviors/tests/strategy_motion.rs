@@ -22,6 +22,16 @@ fn set() -> StrategySet {
     .expect("strategies load")
 }
 
+/// Fixed reference strategies (tests/strategies_ref): the primitives are checked on numbers
+/// that do not move when the catalog strategies are tuned.
+fn reference_set() -> StrategySet {
+    StrategySet::load_dir(Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/strategies_ref"
+    )))
+    .unwrap()
+}
+
 fn drawer() -> ObjectModel {
     ObjectModel::from_catalog_yaml(
         "name: drawer
@@ -73,7 +83,7 @@ motion:
 
 #[test]
 fn tumble_puts_the_top_front_edge_where_geometry_says() {
-    let s = set();
+    let s = reference_set();
     let obj = drawer();
     let plan = MotionPlan::new(&s.get("tumble").unwrap().motion, &obj, obj.pose(), 0.0).unwrap();
     let end = plan.end_pose();
@@ -113,7 +123,7 @@ fn rot2(p: Vector2<f64>, c: Vector2<f64>, a: f64) -> Vector2<f64> {
 
 #[test]
 fn pivot_cycle_alternates_corners_and_ends_flat() {
-    let s = set();
+    let s = reference_set();
     let obj = drawer();
     let pivot = s.get("pivot").unwrap();
     let mut one = pivot.motion.clone();

@@ -109,8 +109,8 @@ pub struct GroundTruth {
     pub zmp_m: Option<Vector3<f64>>,
     /// Total floor force on each foot, world frame, `[left, right]`, N.
     pub foot_force_n: [Vector3<f64>; 2],
-    /// Whether the robot has fallen (trunk tilt above 30 degrees, a link other than a foot on the
-    /// floor, or the waist below 0.30 m); latched.
+    /// Whether the robot has fallen (trunk tilt above 30 degrees, or a link other than a foot on
+    /// the floor); latched.
     pub fell: bool,
     /// The object, if any.
     pub object: Option<ObjectTruth>,

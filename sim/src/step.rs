@@ -237,9 +237,9 @@ impl World {
         }
         self.sensors = self.measure();
         // Fall rule (a physical one, not a posture limit): the waist tips more than 30°, or
-        // the floor touches any robot link but a foot (a knee, a hand, the seat), or the waist
-        // is lower than HRP-2 can squat (0.30 m: thigh and shank folded, 0.3 m each, FACTS).
-        // A deep squat to reach a low grasp point is allowed.
+        // the floor touches any robot link but a foot (a knee, a hand, the seat). A robot that
+        // collapses ends on its knees or seat, so no height limit is needed; a deep squat to
+        // reach a low grasp point is allowed.
         let floor_contact = self.robot.as_ref().is_some_and(|r| {
             r.body.link_colliders.iter().enumerate().any(|(l, cols)| {
                 let foot = r.ankle_distal.iter().any(|d| d.contains(&l));
@@ -255,7 +255,7 @@ impl World {
         if let Some(r) = self.robot.as_mut() {
             let waist = self.phys.bodies[r.body.link_body[0]].position();
             let up = waist.rotation * Vector::Z;
-            if waist.translation.z < 0.30 || up.z < 30f64.to_radians().cos() || floor_contact {
+            if up.z < 30f64.to_radians().cos() || floor_contact {
                 r.fell = true;
             }
         }

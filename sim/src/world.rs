@@ -169,6 +169,14 @@ impl World {
             r.imu_prev_vel = to_na(imu.velocity_at_point(from_na(&p.translation.vector)));
         }
         world.sensors = world.measure();
+        let scripted = world
+            .object
+            .as_ref()
+            .map(|o| o.spec.physical.disturbances.clone())
+            .unwrap_or_default();
+        for d in scripted {
+            world.add_disturbance(d)?;
+        }
         Ok(world)
     }
 

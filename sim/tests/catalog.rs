@@ -53,20 +53,22 @@ fn catalog_has_the_papers_objects_with_consistent_predictions() {
         );
     }
     let count = |s: Strategy| specs.iter().filter(|o| o.expected_strategy == s).count();
-    // Two liftable objects plus the Table III cardboard box; four sliders; four tilters.
+    // Two liftable objects plus the Table III cardboard box; four sliders; four tilters plus
+    // the panel that trees/tumble.yaml tumbles (it tilts first too, eq. (13)).
     assert_eq!(
         (
             count(Strategy::Lift),
             count(Strategy::Push),
             count(Strategy::Pivot)
         ),
-        (3, 4, 4)
+        (3, 4, 5)
     );
     let garbage = specs
         .iter()
         .find(|s| s.kinematic.name == "garbage_box")
         .expect("garbage box");
-    assert_eq!(garbage.physical.mass_kg, 3.7);
+    // 1.0 kg: 5 N per hand at saturation, the paper's Fig. 10 value (objects/generate_catalog.py).
+    assert_eq!(garbage.physical.mass_kg, 1.0);
     for spec in &specs {
         let name = &spec.kinematic.name;
         let file_stem = name.as_str();
@@ -223,7 +225,8 @@ fn objects_leave_the_floor_only_if_liftable_by_two_hands_at_f_z_th() {
         run(&mut world, 1.0);
         let o = world.ground_truth().object.expect("object");
         let lifted = o.lowest_corner_z_m > 0.005;
-        // The garbage box has the smallest margin: (40 - 36.3) N / 3.7 kg = 1 m/s^2 -> 0.5 m in 1 s.
+        // The cardboard box has the smallest margin: (40 - 36.3) N / 3.7 kg = 1 m/s^2 -> 0.5 m
+        // in 1 s.
         assert_eq!(
             lifted,
             spec.expected_strategy == Strategy::Lift,

@@ -54,9 +54,10 @@ pub struct MissionConfig {
 /// threshold), and a tipping object is held back by the rotational stiffness. During a probe
 /// the stiffness is nearly zero, so a hand moves at e / D; the small K that remains pulls a
 /// hand back to its reference over D / K ≥ 10 s, so that sensor bias cannot walk it away.
-/// - Tilt/slide push: D = 200 N·s/m, so 5 N over friction slides the object at 0.025 m/s,
-///   above the slide-rate threshold. Against the grasp (k_g = 2e4 N/m, c_g = 300 N·s/m, see
-///   haul-sim's grasp) ζ = (D + c_g) / (2 √(k_g M)) = 500 / 894 = 0.56.
+/// - Tilt/slide push: D = 100 N·s/m, so 1 N over friction slides the object at 0.01 m/s, the
+///   slide-rate threshold (D = 200 made the verdicts come 0.23-0.33 s after the slide onset,
+///   over issue 4's 0.2 s). Against the grasp (k_g = 2e4 N/m, c_g = 300 N·s/m, see haul-sim's
+///   grasp) ζ = (D + c_g) / (2 √(k_g M)) = 400 / 894 = 0.45.
 /// - Leaving-floor pull: D = 800 N·s/m. The test is on force slopes, and with D = 200 the wrist
 ///   z-force rang by ±0.6 N (measured on the speaker cabinet), which made the 0.15 s slope ratio
 ///   drop below 0.3 at 2.5 N into the ramp ("lifted" on a 14 kg object); at 800 it is smooth
@@ -91,7 +92,7 @@ impl Default for MissionConfig {
             // 0.4 rad inward, level: reach measured in `reaching_convention`'s doc.
             hand_convention: reaching_convention(0.4, 0.0),
             lift_probe_impedance: probe_impedance(800.0),
-            push_probe_impedance: probe_impedance(200.0),
+            push_probe_impedance: probe_impedance(100.0),
         }
     }
 }

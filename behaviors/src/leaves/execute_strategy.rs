@@ -21,7 +21,7 @@
 use std::rc::Rc;
 
 use haul_engine::{
-    In, Leaf, LeafKind, LeafSpec, Out, PortIndex, PortSpec, PortType, Status, TickCtx,
+    In, Leaf, LeafKind, LeafSpec, Out, PortIndex, PortSpec, PortType, Status, TickCtx, Value,
 };
 use nalgebra::{Isometry3, Vector3};
 
@@ -39,16 +39,32 @@ pub const MAX_ROTATION_PIECE_RAD: f64 = 0.1;
 /// sample is the hands' present command.
 const START_DELAY_S: f64 = 0.01;
 
+/// Time the hands hold still after a motion error before the object's pose is estimated from
+/// them, s. A pushed object on casters (the drawer) is stopped by the held hands within a few
+/// tenths of a second (measured: 60 N for 0.3 s); estimating at once would let a re-grasp
+/// reach for where it was while it still rolled.
+pub const SETTLE_S: f64 = 0.5;
+
 /// The leaf.
 pub struct ExecuteStrategy {
     strategy: In<Rc<str>>,
     grasp: In<Rc<str>>,
+    estimator: In<bool>,
     failure_out: Out<Rc<str>>,
     run: Option<Run>,
 }
 
 struct Run {
     plan: MotionPlan,
+    /// The grasp pair and the hand convention the hand poses were computed with.
+    pair: crate::object_model::GraspPair,
+    conv: HandConvention,
+    /// Fixed offsets of the hands' commands from the calculator's hand poses (module doc).
+    corr: [Isometry3<f64>; 2],
+    /// After a motion error: when it was seen, its kind and text. The hands hold where they
+    /// are commanded (impedance on) for [`SETTLE_S`] so the object comes to rest against
+    /// them before its pose is estimated from theirs.
+    settling: Option<(f64, &'static str, String)>,
     end_s: f64,
     events_seen: usize,
     name: String,
@@ -98,6 +114,12 @@ impl ExecuteStrategy {
                     .with_default_key("strategy"),
                 PortSpec::input("grasp", PortType::String, "grasp pair in use")
                     .with_default_key("grasp"),
+                PortSpec::input(
+                    "estimator",
+                    PortType::Bool,
+                    "target-force estimator of eq. (29) on (off: impedance against a zero target, as paper Table III's comparison)",
+                )
+                .with_default(Value::Bool(true)),
                 PortSpec::output(
                     "failure",
                     PortType::String,
@@ -113,6 +135,7 @@ impl ExecuteStrategy {
         Ok(Box::new(ExecuteStrategy {
             strategy: p.input("strategy")?,
             grasp: p.input("grasp")?,
+            estimator: p.input("estimator")?,
             failure_out: p.output("failure")?,
             run: None,
         }))
@@ -121,6 +144,7 @@ impl ExecuteStrategy {
     fn start(&mut self, ctx: &mut TickCtx<'_, MissionContext>) -> Result<(), String> {
         let name = ctx.read(&self.strategy).map_err(|e| e.to_string())?;
         let grasp = ctx.read(&self.grasp).map_err(|e| e.to_string())?;
+        let estimator = ctx.read(&self.estimator).map_err(|e| e.to_string())?;
         let t0 = ctx.now_s() + START_DELAY_S;
         let m = ctx.user();
         let strat = m
@@ -151,27 +175,32 @@ impl ExecuteStrategy {
             }
             displacement.push((t, pose * pose0.inverse()));
         }
-        // Operational direction of eq. (29): the load already carried (a lifted object's
-        // weight), else the net displacement of the motion, else up.
-        let target = m.controller.state().target_wrench;
-        let load = target[0].force + target[1].force;
-        let net = plan.end_pose().translation.vector - pose0.translation.vector;
-        let dir = if load.norm() > 1.0 {
-            load.normalize()
+        // Operational direction of eq. (29): against the hands' motion over the strategy's
+        // first step, the motion that loads the object first (raise: the weight; translate:
+        // friction; rotate about an edge: the tipping moment, whose force at the hands is along
+        // their arc, forward and up); the force on the robot (robot_io sign) opposes it. A
+        // first step that does not move the hands falls back on the net motion, then on up.
+        let first_end = t0 + strat.motion.steps.first().map_or(0.0, |s| s.duration_s());
+        let mean_hands = |pose: &Isometry3<f64>| {
+            let hp = hand_poses(pose, &pair, &conv);
+            0.5 * (hp[0].translation.vector + hp[1].translation.vector)
+        };
+        let first = mean_hands(&plan.sample(first_end).pose) - mean_hands(&pose0);
+        let net = mean_hands(&plan.end_pose()) - mean_hands(&pose0);
+        let dir = if first.norm() > 1e-3 {
+            -first.normalize()
         } else if net.norm() > 1e-3 {
             -net.normalize()
         } else {
             Vector3::z()
         };
         let c = &mut m.controller;
-        let [left, right] = hands;
-        c.follow_hand_trajectory(Side::Left, left)
-            .map_err(|e| format!("left hand: {e}"))?;
-        c.follow_hand_trajectory(Side::Right, right)
-            .map_err(|e| format!("right hand: {e}"))?;
+        c.follow_hand_trajectories(hands)
+            .map_err(|e| format!("hands: {e}"))?;
         for s in Side::BOTH {
             c.set_impedance(s, true).map_err(|e| e.to_string())?;
-            c.set_estimator(s, Some(dir)).map_err(|e| e.to_string())?;
+            c.set_estimator(s, estimator.then_some(dir))
+                .map_err(|e| e.to_string())?;
         }
         c.watch_motion(PoseReference::Samples(displacement))
             .map_err(|e| e.to_string())?;
@@ -179,15 +208,20 @@ impl ExecuteStrategy {
         m.record.note(
             t0,
             format!(
-                "execute_strategy: {name} with grasp `{grasp}`, {} samples until t = {:.2} s, estimator along {:?}",
+                "execute_strategy: {name} with grasp `{grasp}`, {} samples until t = {:.2} s, estimator {} along {:?}",
                 times.len(),
                 plan.end_time_s(),
+                if estimator { "on" } else { "off" },
                 [dir.x, dir.y, dir.z]
             ),
         );
         self.run = Some(Run {
             end_s: plan.end_time_s(),
             plan,
+            pair,
+            conv,
+            corr,
+            settling: None,
             events_seen,
             name: name.to_string(),
         });
@@ -245,9 +279,46 @@ impl ExecuteStrategy {
             }
         }
         run.events_seen = events.len();
-        if let Some((kind, text)) = failure {
-            // The object followed the plan until about now: believe it is there.
-            let pose = run.plan.sample(now).pose;
+        if let Some((kind, text)) = failure
+            && run.settling.is_none()
+        {
+            // The time of the error: the plan's pose then is the reference of the estimate.
+            run.settling = Some((now, kind, text));
+            let c = &mut ctx.user().controller;
+            c.stop_watching();
+            c.hold();
+            for s in Side::BOTH {
+                let _ = c.set_estimator(s, None);
+            }
+            return Status::Running;
+        }
+        if let Some((t_err, kind, text)) = &run.settling {
+            if now - t_err < SETTLE_S {
+                return Status::Running;
+            }
+            // Believe the object is where the hands hold it: the plan's pose at the error,
+            // shifted by how far the hands' mean position is from where the plan put them then
+            // (impedance on, the hands moved with the object). A re-grasp then reaches for the
+            // grasp points where they are.
+            let planned = run.plan.sample(*t_err).pose;
+            let nominal = hand_poses(&planned, &run.pair, &run.conv);
+            let measured = ctx.user().controller.state().hand_pose;
+            let mean = |a: Vector3<f64>, b: Vector3<f64>| 0.5 * (a + b);
+            let expected = mean(
+                (nominal[0] * run.corr[0]).translation.vector,
+                (nominal[1] * run.corr[1]).translation.vector,
+            );
+            let held = mean(measured[0].translation.vector, measured[1].translation.vector);
+            let shift = held - expected;
+            let pose = nalgebra::Translation3::from(shift) * planned;
+            let (kind, text) = (
+                *kind,
+                format!(
+                    "{text}; object believed at {:.3?} m (plan shifted by the held hands' {:.3?} m)",
+                    pose.translation.vector.as_slice(),
+                    shift.as_slice()
+                ),
+            );
             let name = run.name.clone();
             ctx.user().set_object_pose(pose);
             Self::stop(ctx);

@@ -19,6 +19,9 @@ const GRIP_TIMEOUT_S: f64 = 1.0;
 /// that a probe must not take for a reaction.
 const GRASP_SETTLE_S: f64 = 0.5;
 
+/// Ramp of the hands' target forces to zero before a release opens the grippers, s.
+const RELEASE_RAMP_S: f64 = 1.0;
+
 /// `reach`: both hands to the pre-grasp then the grasp pose of a grasp pair.
 pub struct Reach {
     pair: In<Rc<str>>,
@@ -138,6 +141,8 @@ pub struct Grip {
     close: bool,
     start_s: f64,
     held_since_s: Option<f64>,
+    /// Release only: the hands' target forces are still ramping down.
+    unloading: bool,
 }
 
 impl Grip {
@@ -148,7 +153,7 @@ impl Grip {
             doc: if close {
                 "Closes both grippers; succeeds 0.5 s after both report holding, fails if they do not within 1 s."
             } else {
-                "Opens both grippers and stops force targets; succeeds when neither holds, fails after 1 s."
+                "Ramps the hands' target forces to zero (1 s, after the preview window), then opens both grippers; succeeds when neither holds, fails 1 s after opening if one still does."
             },
             kind: LeafKind::Action,
             ports: vec![],
@@ -161,6 +166,7 @@ impl Grip {
             close,
             start_s: 0.0,
             held_since_s: None,
+            unloading: false,
         })
     }
 }
@@ -175,12 +181,17 @@ impl Leaf<MissionContext> for Grip {
             GripRequest::Release
         };
         let c = &mut ctx.user().controller;
+        self.unloading = !self.close;
         for s in Side::BOTH {
-            c.grip(s, req);
-            if !self.close {
+            if self.close {
+                c.grip(s, req);
+            } else {
+                // Unload before opening: the target force ramps to zero (eq. (28) moves the
+                // CoM back with it, along the planned ramp preview control sees); opening at
+                // once under load let the CoM target jump by f h / (m g) (measured: the robot
+                // fell releasing the paper carton after a 100 N disturbance).
                 let _ = c.set_estimator(s, None);
-                let _ = c.set_impedance(s, false);
-                if let Err(e) = c.set_target_force(s, Default::default(), 0.0) {
+                if let Err(e) = c.set_target_force(s, Default::default(), RELEASE_RAMP_S) {
                     return fail(ctx, "release", e.to_string());
                 }
             }
@@ -189,6 +200,20 @@ impl Leaf<MissionContext> for Grip {
     }
 
     fn on_running(&mut self, ctx: &mut TickCtx<'_, MissionContext>) -> Status {
+        if self.unloading {
+            let now = ctx.now_s();
+            let c = &mut ctx.user().controller;
+            if !(c.force_settled(Side::Left) && c.force_settled(Side::Right)) {
+                return Status::Running;
+            }
+            self.unloading = false;
+            self.start_s = now;
+            for s in Side::BOTH {
+                let _ = c.set_impedance(s, false);
+                c.grip(s, GripRequest::Release);
+            }
+            return Status::Running;
+        }
         let holding = ctx.user().controller.state().holding;
         // A grip request lasts one control period: repeat it until the grippers answer.
         let req = if self.close {

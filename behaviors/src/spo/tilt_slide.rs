@@ -29,7 +29,8 @@
 //!
 //! # Noise
 //! The LS slope over N samples spanning W has standard deviation σ √(12/N) / W; with W = 0.1 s
-//! and N = 10 that is 11 σ, so β̇_th = 0.02 rad/s stays 5 σ above noise for σ_θ ≤ 0.4 mrad.
+//! and N = 10 that is 11 σ, so β̇_th = 0.01 rad/s stays 5 σ above noise for σ_θ ≤ 0.2 mrad
+//! (the sim's encoders are noise-free by default; with its seeded noise on, see haul-sim).
 
 use super::error::{SpoError, check_sample};
 use super::key_motion_matcher::KeyMotionMatcher;
@@ -45,10 +46,12 @@ pub const PROBE: &str = "tilt_slide";
 pub struct TiltSlideConfig {
     /// Slope window, s (default 0.1: one window bounds the latency, 10 samples at a 10 ms tick).
     pub window_s: f64,
-    /// Tilt rate threshold β̇_th, rad/s (default 0.02: 5 σ above 0.4 mrad of θ_h noise; a push
-    /// at 0.05 m/s grasped at h ≤ 1.5 m tilts at ≥ 0.033 rad/s, above it).
+    /// Tilt rate threshold β̇_th, rad/s (default 0.01: 5 σ above 0.2 mrad of θ_h noise, see the
+    /// module doc; at 0.02 the quasi-statically tipping objects of the catalog took 0.23-0.42 s
+    /// from the 2 mrad onset to reach it, over issue 4's 0.2 s; at 0.01, 0.09-0.10 s, measured).
     pub betadot_th_rad_s: f64,
-    /// Margin ẋ_mrg of the slide rate threshold above the tilt line, m/s (default 0.005).
+    /// Margin ẋ_mrg of the slide rate threshold above the tilt line, m/s (default 0.003; with
+    /// β̇_th = 0.01 the slide threshold is 0.0095 m/s at a 0.65 m grasp).
     pub xdot_mrg_m_s: f64,
 }
 
@@ -56,8 +59,8 @@ impl Default for TiltSlideConfig {
     fn default() -> Self {
         TiltSlideConfig {
             window_s: 0.1,
-            betadot_th_rad_s: 0.02,
-            xdot_mrg_m_s: 0.005,
+            betadot_th_rad_s: 0.01,
+            xdot_mrg_m_s: 0.003,
         }
     }
 }

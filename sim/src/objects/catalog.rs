@@ -8,6 +8,7 @@ use serde::Deserialize;
 
 use crate::error::SimError;
 
+use crate::disturbance::Disturbance;
 use super::spec::{GraspPair, ObjectBox, ObjectKinematics, ObjectPhysics, ObjectSpec, Strategy};
 
 #[derive(Deserialize)]
@@ -50,6 +51,38 @@ struct FilePhysical {
     floor_friction: f64,
     #[serde(default)]
     casters: bool,
+    /// Scripted disturbances (a person pushing, a weight put on): part of the physical world.
+    #[serde(default)]
+    disturbances: Vec<FileDisturbance>,
+}
+
+/// One scripted disturbance in an object file (`physical.disturbances`): exactly one of
+/// `push: { start_s, duration_s, force_n: [x, y, z], point_m: [x, y, z] }` (world force,
+/// object-frame point) or `add_mass: { at_s, mass_kg, point_m: [x, y, z] }` (object-frame point).
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FileDisturbance {
+    #[serde(default)]
+    push: Option<FilePush>,
+    #[serde(default)]
+    add_mass: Option<FileAddMass>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FilePush {
+    start_s: f64,
+    duration_s: f64,
+    force_n: [f64; 3],
+    point_m: [f64; 3],
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct FileAddMass {
+    at_s: f64,
+    mass_kg: f64,
+    point_m: [f64; 3],
 }
 
 #[derive(Deserialize)]
@@ -99,6 +132,31 @@ pub fn parse_object(text: &str, path: &Path) -> Result<ObjectSpec, SimError> {
     };
     let finite = |a: &[f64]| a.iter().all(|v| v.is_finite());
     let p = &file.physical;
+    let mut disturbances = Vec::new();
+    for (i, d) in p.disturbances.iter().enumerate() {
+        disturbances.push(match (&d.push, &d.add_mass) {
+            (Some(f), None) => Disturbance::ObjectForce {
+                start_s: f.start_s,
+                duration_s: f.duration_s,
+                force_n: v3(f.force_n),
+                point_object_m: v3(f.point_m),
+            },
+            (None, Some(a)) => Disturbance::AddMass {
+                at_s: a.at_s,
+                mass_kg: a.mass_kg,
+                point_object_m: v3(a.point_m),
+            },
+            _ => {
+                return Err(bad(
+                    "disturbances",
+                    format!("disturbances[{i}] needs exactly one of `push` or `add_mass`"),
+                ));
+            }
+        });
+    }
+    if let Some(e) = disturbances.iter().find_map(|d| d.validate().err()) {
+        return Err(bad("disturbances", e.to_string()));
+    }
     if !(p.mass_kg.is_finite() && p.mass_kg > 0.0) {
         return Err(bad(
             "mass_kg",
@@ -172,6 +230,7 @@ pub fn parse_object(text: &str, path: &Path) -> Result<ObjectSpec, SimError> {
             inertia_kgm2: p.inertia_kgm2.map(v3),
             floor_friction: p.floor_friction,
             casters: p.casters,
+            disturbances,
         },
         expected_strategy: file.expected_strategy,
     })

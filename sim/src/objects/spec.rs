@@ -74,6 +74,8 @@ pub struct ObjectPhysics {
     pub floor_friction: f64,
     /// Whether the object stands on casters (modelled as the low floor friction above).
     pub casters: bool,
+    /// Scripted disturbances the world applies (the object file's `physical.disturbances`).
+    pub disturbances: Vec<crate::disturbance::Disturbance>,
 }
 
 /// One catalog entry.

@@ -297,6 +297,38 @@ impl Controller {
         Ok(())
     }
 
+    /// Has both hands follow sampled trajectories that share their sample times (a grasped
+    /// object moved by both hands). Each sample time is checked for reach with both hands at
+    /// their samples together: a motion that moves the hands in opposite directions (pivoting
+    /// about a corner) is reachable only as a whole, not one hand at a time against the other
+    /// hand's present pose.
+    pub fn follow_hand_trajectories(
+        &mut self,
+        samples: [Vec<(f64, Isometry3<f64>)>; 2],
+    ) -> Result<(), ControlError> {
+        let [left, right] = &samples;
+        if left.len() != right.len() || left.iter().zip(right).any(|(l, r)| l.0 != r.0) {
+            return Err(ControlError::BadRequest(
+                "both hands' trajectories must share their sample times".into(),
+            ));
+        }
+        if left
+            .windows(2)
+            .any(|w| w[1].0.partial_cmp(&w[0].0) != Some(std::cmp::Ordering::Greater))
+        {
+            return Err(ControlError::BadRequest(
+                "trajectory times must increase".into(),
+            ));
+        }
+        for (l, r) in left.iter().zip(right) {
+            self.check_reach([Some(l.1), Some(r.1)])?;
+        }
+        let [left, right] = samples;
+        self.hands[0] = PoseReference::Samples(left);
+        self.hands[1] = PoseReference::Samples(right);
+        Ok(())
+    }
+
     /// Holds every hand where it is commanded now.
     pub fn hold(&mut self) {
         for s in Side::BOTH {

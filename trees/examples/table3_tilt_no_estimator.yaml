@@ -1,0 +1,16 @@
+# Paper Table III: tilt the object 7 degrees over its front bottom edge and hold it, with the
+# target-force estimator of eq. (29) OFF (impedance against a zero target). table3_tilt.yaml is the same
+# with it on. Run: bt-run trees/examples/table3_tilt_no_estimator.yaml --object cupboard --json
+# (object_tilt_deg in the summary is the achieved angle, from the simulator's ground truth).
+main_tree: Tilt
+blackboard:
+  strategy: tilt7
+trees:
+  Tilt:
+    sequence:
+      name: table3_tilt_no_estimator
+      children:
+        - select_grasp_point: {strategy: "{strategy}", grasp: "{grasp}"}
+        - reach: {grasp: "{grasp}"}
+        - grasp
+        - execute_strategy: {strategy: "{strategy}", grasp: "{grasp}", failure: "{exec_failure}", estimator: false}
