@@ -19,11 +19,16 @@ Examples:
   bt-run trees/examples/hello.yaml --json --trace /tmp/hello.jsonl
   bt-run trees/carry.yaml --object drawer --seed 7 --max-time 120
   bt-run trees/carry.yaml --object garbage_box --plot /tmp/figs
+  bt-run trees/decide.yaml --object pc_case --json      # decide only (probes), no execution
+  bt-run trees/tumble.yaml --object panel               # tumbling, a YAML-only strategy
   bt-run --list-nodes
   bt-run trees/examples/hello.yaml --dot | dot -Tsvg > hello.svg
 
 Trees live in trees/ (trees/carry.yaml, trees/strategies/, trees/examples/); the format is
-described in docs/tree-authoring.md and the trace in docs/trace-format.md. The last line on
+described in docs/tree-authoring.md and the trace in docs/trace-format.md. Objects live in
+objects/ (a `kinematic:` part the robot knows, a `physical:` part only the simulator reads,
+which may script disturbances: `disturbances: [{push: {start_s, duration_s, force_n, point_m}},
+{add_mass: {at_s, mass_kg, point_m}}]`). The last line on
 stdout is the summary (one JSON object with --json). RUST_LOG=haul_engine=trace prints every
 status change and blackboard write on stderr.
 
@@ -117,6 +122,13 @@ pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
         Ok(t) => t,
         Err(e) => {
             eprintln!("{e}");
+            if args.object.is_none() && e.to_string().contains("unknown node") {
+                eprintln!(
+                    "hint: robot leaves (reach, grasp, leaving_floor_spo, ...) exist only when the \
+                     tree runs against the simulator: add --object NAME (a catalog name in \
+                     objects/, or a path); `bt-run --list-nodes` lists them"
+                );
+            }
             return ExitCode::from(2);
         }
     };

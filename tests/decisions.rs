@@ -345,15 +345,15 @@ fn track(t0: f64, t1: f64, f: impl Fn(f64) -> ObjectSample) -> Vec<ObjectSample>
 
 #[test]
 fn the_latency_is_measured_from_the_first_sample_past_the_threshold() {
-    // A slide at 10 mm/s from t = 1 s: 2 mm (SLIDE_EVENT_M) is passed at 1.2 s; a verdict at
-    // 1.35 s is 0.15 s late. A tilt at 0.01 rad/s from 1 s passes 0.002 rad at 1.2 s.
+    // A slide at 2.5 mm/s from t = 1 s: 0.5 mm (SLIDE_EVENT_M) is passed at 1.2 s; a verdict
+    // at 1.35 s is 0.15 s late. A tilt at 0.01 rad/s from 1 s passes 0.002 rad at 1.2 s.
     let slide = track(0.0, 2.0, |t| {
-        sample(t, 0.01 * (t - 1.0).max(0.0), 0.0, 0.0, 100.0)
+        sample(t, 0.0025 * (t - 1.0).max(0.0), 0.0, 0.0, 100.0)
     });
     let l = spo_latencies(&[verdict("slide", 0.5, 1.35)], &slide);
     assert_eq!(l[0].event, Some(PhysicalEvent::Slide));
     let e = l[0].event_s.expect("slide seen");
-    // The first 1 ms sample strictly past 2 mm: within one period after 1.2 s.
+    // The first 1 ms sample strictly past 0.5 mm: within one period after 1.2 s.
     assert!(e > 1.2 - 1e-9 && e <= 1.201 + 1e-9, "{e}");
     assert!((l[0].latency_s.unwrap() - (1.35 - e)).abs() < 1e-12);
     let tilt = track(0.0, 2.0, |t| {
@@ -372,7 +372,7 @@ fn the_latency_is_measured_from_the_first_sample_past_the_threshold() {
         None
     );
     // SLIDE_EVENT_M and TILT_EVENT_RAD are the values the comments above assume.
-    assert_eq!((SLIDE_EVENT_M, TILT_EVENT_RAD), (0.002, 0.002));
+    assert_eq!((SLIDE_EVENT_M, TILT_EVENT_RAD), (0.0005, 0.002));
 }
 
 #[test]

@@ -134,16 +134,16 @@ fn an_object_that_does_not_move_is_still() {
 
 #[test]
 fn slow_creeping_tilt_is_caught_by_the_paper_thresholds() {
-    // 0.01 rad/s is below β̇_th = 0.02 rad/s, so the rate patterns never fire; the
-    // displacement pattern (Sec. III-B 3) does when θ_h passes θ_th, 17.5 s after the onset.
+    // 0.005 rad/s is below β̇_th = 0.01 rad/s, so the rate patterns never fire; the
+    // displacement pattern (Sec. III-B 3) does when θ_h passes θ_th, 35 s after the onset.
     let (h, t_e) = (0.4, 1.0);
-    let v = run(h, 30.0, tilting(h, t_e, 0.01 * h));
+    let v = run(h, 60.0, tilting(h, t_e, 0.005 * h));
     assert_eq!(v.verdict, "tilt");
     assert!(v.by_displacement && !v.by_rate);
-    let t_cross = t_e + THETA_TH / 0.01;
-    // Noise of 2e-4 rad at 0.01 rad/s shifts the crossing by at most 0.02 s, plus one tick.
+    let t_cross = t_e + THETA_TH / 0.005;
+    // Noise of 2e-4 rad at 0.005 rad/s shifts the crossing by at most 0.04 s, plus one tick.
     assert!(
-        (v.time_s - t_cross).abs() <= 0.02 + DT + 1e-9,
+        (v.time_s - t_cross).abs() <= 0.04 + DT + 1e-9,
         "{} vs {t_cross}",
         v.time_s
     );

@@ -17,7 +17,7 @@ fn shipped_strategies_load_in_paper_priority_order() {
         .iter()
         .map(|s| s.name.as_str())
         .collect();
-    assert_eq!(names, ["lift", "push", "pivot", "tumble"]);
+    assert_eq!(names, ["lift", "push", "pivot", "tumble", "tilt7"]);
     assert_eq!(set.get("lift").unwrap().grasp, GraspRule::NearestCentre);
     assert_eq!(set.get("push").unwrap().grasp, GraspRule::Lowest);
     assert_eq!(set.get("pivot").unwrap().grasp, GraspRule::Highest);
@@ -35,13 +35,14 @@ fn shipped_strategies_load_in_paper_priority_order() {
     assert_eq!(v[1], Entry::DontCare);
     assert_eq!(v[2], Entry::Equal(Value::Number(0.0)));
     assert_eq!(v[5], Entry::DontCare);
-    // Tumble is a single 90 degree rotation over the front bottom edge.
+    // Tumble is a single tip over the front bottom edge, past a tall thin object's balance angle
+    // (0.12 rad; gravity finishes the 90°, see trees/strategies/tumble.yaml).
     let tumble = set.get("tumble").unwrap();
     match tumble.motion.steps[0] {
         Step::Rotate(r) => {
             assert_eq!(r.about, HullFeature::FrontBottomEdge);
             assert_eq!(r.axis, AxisSpec::Edge);
-            assert!((r.angle_rad - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
+            assert!((r.angle_rad - 0.12).abs() < 1e-15);
         }
         other => panic!("expected a rotation, got {other:?}"),
     }

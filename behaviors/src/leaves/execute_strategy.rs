@@ -65,6 +65,8 @@ struct Run {
     /// are commanded (impedance on) for [`SETTLE_S`] so the object comes to rest against
     /// them before its pose is estimated from theirs.
     settling: Option<(f64, &'static str, String)>,
+    /// Height of the object frame when the strategy started (standing on the floor), m.
+    start_z_m: f64,
     end_s: f64,
     events_seen: usize,
     name: String,
@@ -222,6 +224,7 @@ impl ExecuteStrategy {
             conv,
             corr,
             settling: None,
+            start_z_m: pose0.translation.vector.z,
             events_seen,
             name: name.to_string(),
         });
@@ -296,25 +299,45 @@ impl ExecuteStrategy {
             if now - t_err < SETTLE_S {
                 return Status::Running;
             }
-            // Believe the object is where the hands hold it: the plan's pose at the error,
-            // shifted by how far the hands' mean position is from where the plan put them then
-            // (impedance on, the hands moved with the object). A re-grasp then reaches for the
-            // grasp points where they are.
-            let planned = run.plan.sample(*t_err).pose;
-            let nominal = hand_poses(&planned, &run.pair, &run.conv);
-            let measured = ctx.user().controller.state().hand_pose;
-            let mean = |a: Vector3<f64>, b: Vector3<f64>| 0.5 * (a + b);
-            let expected = mean(
-                (nominal[0] * run.corr[0]).translation.vector,
-                (nominal[1] * run.corr[1]).translation.vector,
-            );
-            let held = mean(measured[0].translation.vector, measured[1].translation.vector);
-            let shift = held - expected;
-            let pose = nalgebra::Translation3::from(shift) * planned;
+            // Believe the object is where the hands hold it (impedance on, they moved with
+            // it; eq. 16): each hand's measured pose, less its fixed offset from the
+            // calculator's, gives the object's orientation (the grasp holds the palm to the
+            // face) and, with the grasp points, its position. It is then released and falls
+            // back onto its base about the bottom edge it leans on, which stays put: keep that
+            // edge and the heading, drop the tilt. A re-grasp reaches for the points there.
+            let m = ctx.user();
+            let measured = m.controller.state().hand_pose;
+            let points = [run.pair.left, run.pair.right];
+            let nominal: [Isometry3<f64>; 2] =
+                std::array::from_fn(|i| measured[i] * run.corr[i].inverse());
+            let rots: [nalgebra::UnitQuaternion<f64>; 2] = std::array::from_fn(|i| {
+                nominal[i].rotation * run.conv.hand_in_contact[i].inverse()
+            });
+            let rot = rots[0].slerp(&rots[1], 0.5);
+            let held = 0.5
+                * (0..2)
+                    .map(|i| {
+                        nominal[i].translation.vector - rot * Vector3::from(points[i])
+                    })
+                    .sum::<Vector3<f64>>();
+            let tilted = Isometry3::from_parts(nalgebra::Translation3::from(held), rot);
+            let (_, pitch, yaw) = rot.euler_angles();
+            let edge = if pitch >= 0.0 {
+                m.object.front_bottom_edge()
+            } else {
+                m.object.back_bottom_edge()
+            };
+            let e_obj = nalgebra::center(&edge.start_m, &edge.end_m);
+            let e_world = tilted * e_obj;
+            let flat = nalgebra::UnitQuaternion::from_euler_angles(0.0, 0.0, yaw);
+            let mut t = e_world.coords - flat * e_obj.coords;
+            t.z = run.start_z_m;
+            let pose = Isometry3::from_parts(nalgebra::Translation3::from(t), flat);
+            let shift = t - run.plan.sample(*t_err).pose.translation.vector;
             let (kind, text) = (
                 *kind,
                 format!(
-                    "{text}; object believed at {:.3?} m (plan shifted by the held hands' {:.3?} m)",
+                    "{text}; object believed at {:.3?} m from the held hands (plan's pose then + {:.3?} m)",
                     pose.translation.vector.as_slice(),
                     shift.as_slice()
                 ),

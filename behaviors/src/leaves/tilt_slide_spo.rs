@@ -43,9 +43,17 @@ struct Run {
     det: TiltSlideDetector,
     start_s: f64,
     x0_m: f64,
+    /// Mean of the two grasp frames' positions at the probe start, world, m.
+    hands0_m: nalgebra::Vector3<f64>,
     limit_reached_s: Option<f64>,
     unloading: bool,
     thresholds: TiltSlideThresholds,
+}
+
+/// Mean of the two grasp frames' measured positions, world, m.
+fn mean_hands_m(m: &MissionContext) -> nalgebra::Vector3<f64> {
+    let p = &m.controller.state().hand_pose;
+    0.5 * (p[0].translation.vector + p[1].translation.vector)
 }
 
 fn hands_signal(m: &MissionContext) -> (f64, f64) {
@@ -161,6 +169,7 @@ impl TiltSlideSpo {
             det,
             start_s: now,
             x0_m: x0,
+            hands0_m: mean_hands_m(m),
             limit_reached_s: None,
             unloading: false,
             thresholds,
@@ -177,11 +186,18 @@ impl TiltSlideSpo {
         };
         let m = ctx.user();
         if run.unloading {
-            return Ok(if both_settled(&m.controller) {
-                Status::Success
-            } else {
-                Status::Running
-            });
+            if !both_settled(&m.controller) {
+                return Ok(Status::Running);
+            }
+            // The push is off and the object rests again (a tipped one back on its base):
+            // believe it moved as the hands did, horizontally (a slid object stays where it
+            // slid; the base of a tipped one can creep). A re-grasp for the strategy then
+            // reaches for the grasp points where they are.
+            let mut shift = mean_hands_m(m) - run.hands0_m;
+            shift.z = 0.0;
+            let pose = nalgebra::Translation3::from(shift) * *m.object.pose();
+            m.set_object_pose(pose);
+            return Ok(Status::Success);
         }
         let (x, th) = hands_signal(m);
         let settled = both_settled(&m.controller);

@@ -1,0 +1,171 @@
+//! Paper Fig. 16 (13)-(16): robustness of strategy execution.
+//!
+//! (13)-(14) A scripted push on the object during execution (the object file's
+//! `physical.disturbances`, which only the simulator reads) is detected as a motion error, and
+//! `trees/carry.yaml` retries: it releases, re-grasps where it now believes the object is, and
+//! resumes. (15)-(16) a weight put on the object mid-execution: the target-force estimator of
+//! eq. (29) raises the hands' target force and the motion completes.
+//!
+//! Partial (closing note of issue 4): the retry is attempted but its re-grasp misses (the push
+//! that the detector needs, 85 N for 1 s, also makes the grasp slip, and the object comes to rest
+//! 0.15 m from where the hands lost it). The weight is 0.8 kg on the lifted garbage box, not
+//! 8 kg on the pivoted cupboard: this project's pivot stops on a motion error of its own, and
+//! 8 kg put on the cupboard held at 7° (Table III's tilt) changed the hands' force by under 1 N
+//! (measured: the cupboard leaned back from 9.7° to 8.3° instead, its base creeping; README).
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+use haul::sim_world::SimHook;
+use haul::world::WorldHook;
+use haul_engine::{Loader, Registry, Status};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// A catalog object's file with `disturbances` appended to its `physical:` block (the last
+/// block of every catalog file), written to a fresh temp file.
+fn disturbed(object: &str, tag: &str, disturbances: &str) -> PathBuf {
+    let text = std::fs::read_to_string(root().join("objects").join(format!("{object}.yaml")))
+        .expect("catalog object");
+    assert!(text.trim_end().ends_with("casters: false") || text.contains("casters: true"));
+    let dir = std::env::temp_dir().join(format!("haul-fig16-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(format!("{object}-{tag}.yaml"));
+    std::fs::write(
+        &path,
+        format!("{}\n  disturbances:\n{disturbances}", text.trim_end()),
+    )
+    .unwrap();
+    path
+}
+
+#[test]
+fn a_scripted_push_is_detected_as_a_motion_error_and_the_tree_retries() {
+    // The paper carton is pushed from 20 s on (its probes end by then); a person holds it back
+    // with 85 N for 1 s from t = 25 s, against the push's ~25 N (friction 0.2 x 122.6 N).
+    let object = disturbed(
+        "paper_carton",
+        "push",
+        "    - push: { start_s: 25.0, duration_s: 1.0, force_n: [-85.0, 0.0, 0.0], point_m: [0.215, 0.0, 0.5] }\n",
+    );
+    let trace = object.with_extension("jsonl");
+    let _ = std::fs::remove_file(&trace);
+    let o = Command::new(env!("CARGO_BIN_EXE_bt-run"))
+        .arg("trees/carry.yaml")
+        .arg("--object")
+        .arg(&object)
+        .arg("--json")
+        .arg("--trace")
+        .arg(&trace)
+        .current_dir(root())
+        .output()
+        .expect("bt-run starts");
+    let out = String::from_utf8_lossy(&o.stdout);
+    let summary: serde_json::Value =
+        serde_json::from_str(out.lines().last().unwrap_or("")).expect("JSON summary");
+    assert_eq!(summary["strategy"], "push", "{summary}");
+    assert_eq!(summary["fell"], false, "{summary}");
+    let lines: Vec<serde_json::Value> = std::fs::read_to_string(&trace)
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    // The motion error: execute_strategy writes `motion_error` to its failure port.
+    let error_t = lines
+        .iter()
+        .find(|l| l["event"] == "write" && l["value"] == "motion_error")
+        .and_then(|l| l["t"].as_f64())
+        .expect("a motion error");
+    // Detected while the person pushes (25-26 s), reported after the hands have held still for
+    // execute_strategy's settle time (0.5 s) so the belief is taken at rest.
+    assert!(
+        error_t > 25.0 && error_t <= 26.0 + 0.5 + 0.01,
+        "motion error reported at {error_t} s"
+    );
+    // The retry: the re-grasp branch reaches again after the error.
+    let regrasp = lines.iter().any(|l| {
+        l["event"] == "status"
+            && l["node"]
+                .as_str()
+                .is_some_and(|n| n.ends_with("regrasp_after_motion_error/reach"))
+            && l["to"] == "running"
+            && l["t"].as_f64().is_some_and(|t| t > error_t)
+    });
+    assert!(regrasp, "no re-grasp after the motion error at {error_t} s");
+    println!(
+        "motion error reported at {error_t:.2} s; after the retry: status {}, notes {}",
+        summary["status"], summary["notes"]
+    );
+}
+
+/// Runs `tree` against `object` through the library (to read the controller's record), until
+/// the root finishes or `max_s`; returns the final status and the recorded samples' target force
+/// along the estimator's direction, summed over both hands, as (time s, N).
+fn run_recording(tree: &Path, object: &Path, max_s: f64) -> (Status, Vec<(f64, f64)>) {
+    let hook = SimHook::new(root());
+    let mut registry = Registry::new();
+    hook.register(&mut registry).unwrap();
+    let mut tree = Loader::new(&registry).load_file(tree).unwrap();
+    let mut world = hook
+        .make_world(Some(object.to_str().unwrap()), 0)
+        .unwrap();
+    let dt = hook.tick_period_s();
+    let mut status = Status::Running;
+    let mut k = 0u64;
+    while status == Status::Running && (k as f64) * dt < max_s {
+        status = tree.tick(k as f64 * dt, world.context());
+        world.advance(dt).unwrap();
+        assert!(!world.fell(), "the robot fell at {} s", k as f64 * dt);
+        k += 1;
+    }
+    let samples = world
+        .context()
+        .record
+        .samples
+        .iter()
+        .map(|s| {
+            let f = |i: usize| s.target_force_n[i][0].hypot(s.target_force_n[i][2]);
+            (s.time_s, f(0) + f(1))
+        })
+        .collect();
+    (status, samples)
+}
+
+fn mean_between(samples: &[(f64, f64)], a: f64, b: f64) -> f64 {
+    let v: Vec<f64> = samples
+        .iter()
+        .filter(|(t, _)| *t >= a && *t < b)
+        .map(|(_, f)| *f)
+        .collect();
+    assert!(!v.is_empty(), "no samples in [{a}, {b})");
+    v.iter().sum::<f64>() / v.len() as f64
+}
+
+#[test]
+fn a_weight_added_mid_carry_raises_the_target_force() {
+    // trees/carry.yaml lifts the 1.0 kg garbage box from 7.58 s: raise 2 s, carry 3 s (from
+    // 9.58 s), hold, put down. 0.8 kg appear at 10.5 s on its centre line, halfway up. The hands
+    // then carry 0.8 x 9.81 = 7.85 N more. (At once, as the sim adds it: 1.5 kg sagged the hands,
+    // still under impedance against the old target, by more than the motion-error detector's
+    // 3 cm before the estimator caught up, measured.) The estimator of eq. (29) follows the measured force
+    // along its direction (up, the load) with a time constant of about 1 s
+    // (control::force_estimator), so 1.5 s later the target has risen by 1 - e^-1.5 = 78% of
+    // that; at least half is asserted, for the carry's own accelerations.
+    let object = disturbed(
+        "garbage_box",
+        "mass",
+        "    - add_mass: { at_s: 10.5, mass_kg: 0.8, point_m: [0.0, 0.0, 0.375] }\n",
+    );
+    let (status, samples) = run_recording(&root().join("trees/carry.yaml"), &object, 40.0);
+    assert_eq!(status, Status::Success, "the carry completes with 0.8 kg added");
+    let before = mean_between(&samples, 10.0, 10.5);
+    let after = mean_between(&samples, 12.0, 12.5);
+    println!("target force (both hands): {before:.1} N before the weight, {after:.1} N after");
+    assert!(
+        after - before >= 0.5 * 7.85,
+        "target force rose by {:.1} N",
+        after - before
+    );
+}
