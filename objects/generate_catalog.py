@@ -10,9 +10,10 @@ near face 0.28 m ahead of the ankles. Hands grasp the side faces 0.06 m behind t
 - Pushed forward at height h with f_hz = 0, the object tilts about its far bottom edge at
   f_x = c m g / h (eq. 13; c = half depth + CoM offset, the CoM's distance behind that edge)
   and slides at f_x = mu m g (eq. 14). Tilt comes first iff c / h < mu.
-- Reach: HRP-2's hands reach grasp points between 0.62 m (below, the waist passes the sim's
-  0.45 m fall line) and about 1.0 m (above, the knees straighten and the whole-body IK loses
-  the CoM task when eq. (28) moves the CoM forward): measured, see README. All grasp heights
+- Reach: grasp points are kept between 0.65 m and 1.0 m. Below 0.62 m the squat took the waist
+  under the sim's former 0.45 m fall line (measured at 0.55 m; the fall rule is now physical,
+  and lower grasps are untested since); above about 1.0 m the knees straighten and the
+  whole-body IK loses the CoM task when eq. (28) moves the CoM forward (measured at 1.1 m). All grasp heights
   are 0.65-1.00 m, so some catalog objects are taller than their everyday namesakes.
 - Push force: the probe's cap is 30 N per hand (60 N), so every object decides below ~50 N.
 """

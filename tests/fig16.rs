@@ -108,9 +108,7 @@ fn run_recording(tree: &Path, object: &Path, max_s: f64) -> (Status, Vec<(f64, f
     let mut registry = Registry::new();
     hook.register(&mut registry).unwrap();
     let mut tree = Loader::new(&registry).load_file(tree).unwrap();
-    let mut world = hook
-        .make_world(Some(object.to_str().unwrap()), 0)
-        .unwrap();
+    let mut world = hook.make_world(Some(object.to_str().unwrap()), 0).unwrap();
     let dt = hook.tick_period_s();
     let mut status = Status::Running;
     let mut k = 0u64;
@@ -159,7 +157,11 @@ fn a_weight_added_mid_carry_raises_the_target_force() {
         "    - add_mass: { at_s: 10.5, mass_kg: 0.8, point_m: [0.0, 0.0, 0.375] }\n",
     );
     let (status, samples) = run_recording(&root().join("trees/carry.yaml"), &object, 40.0);
-    assert_eq!(status, Status::Success, "the carry completes with 0.8 kg added");
+    assert_eq!(
+        status,
+        Status::Success,
+        "the carry completes with 0.8 kg added"
+    );
     let before = mean_between(&samples, 10.0, 10.5);
     let after = mean_between(&samples, 12.0, 12.5);
     println!("target force (both hands): {before:.1} N before the weight, {after:.1} N after");

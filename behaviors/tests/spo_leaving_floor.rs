@@ -134,7 +134,11 @@ fn start_up_lag_is_not_taken_for_saturation() {
     // 12 N is reached at (12 + 0.8) / RAMP: the verdict is after that (within the latency
     // bound of the garbage-box test), not in the first 0.4 s.
     let t12 = 12.8 / RAMP;
-    assert!(v.time_s > t12 && v.time_s <= t12 + 0.15 + 3.0 * DT, "{}", v.time_s);
+    assert!(
+        v.time_s > t12 && v.time_s <= t12 + 0.15 + 3.0 * DT,
+        "{}",
+        v.time_s
+    );
 }
 
 #[test]

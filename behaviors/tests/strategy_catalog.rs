@@ -60,7 +60,11 @@ fn planned_motions_meet_issue_4_distances_for_every_object() {
                 // the footprint geometry the formula leaves out.
                 "pivot" => {
                     let w = 0.5 * span;
-                    assert!(dx >= 0.95 * 6.0 * w * 0.08, "{}: pivot moves {dx}", obj.name())
+                    assert!(
+                        dx >= 0.95 * 6.0 * w * 0.08,
+                        "{}: pivot moves {dx}",
+                        obj.name()
+                    )
                 }
                 "lift" => {
                     let top = (0..100)

@@ -316,9 +316,7 @@ impl ExecuteStrategy {
             let rot = rots[0].slerp(&rots[1], 0.5);
             let held = 0.5
                 * (0..2)
-                    .map(|i| {
-                        nominal[i].translation.vector - rot * Vector3::from(points[i])
-                    })
+                    .map(|i| nominal[i].translation.vector - rot * Vector3::from(points[i]))
                     .sum::<Vector3<f64>>();
             let tilted = Isometry3::from_parts(nalgebra::Translation3::from(held), rot);
             let (_, pitch, yaw) = rot.euler_angles();

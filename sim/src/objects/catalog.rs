@@ -8,8 +8,8 @@ use serde::Deserialize;
 
 use crate::error::SimError;
 
-use crate::disturbance::Disturbance;
 use super::spec::{GraspPair, ObjectBox, ObjectKinematics, ObjectPhysics, ObjectSpec, Strategy};
+use crate::disturbance::Disturbance;
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
