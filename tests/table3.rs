@@ -2,13 +2,13 @@
 //! front bottom edge, with and without the target-force estimator of eq. (29), and print the
 //! achieved angles (simulator ground truth).
 //!
-//! What this asserts is the paper's qualitative result: with the estimator both tilts complete
-//! and the robot stands; without it the heavy cupboard cannot follow its motion (the hands,
-//! under impedance against a zero target, yield until the motion-error detector stops the
-//! strategy), while the light box still tilts. The paper's accuracy (error at most 1.75° for
-//! the cupboard, 0.28° for the box, with the estimator) is printed, not asserted: this project
-//! does not reach it yet (measured 9.04° and 8.73° for 7°), because the supporting edge creeps
-//! 2-4 cm toward the robot while the object tips (README, "Known gaps").
+//! Asserted: with the estimator both tilts complete, the robot stands, and the box's error is
+//! within the paper's 0.28° (the `tilt7` strategy holds the object with stiff rotation and grip
+//! compensation, `hands:` in trees/strategies/tilt7.yaml); without it the heavy cupboard cannot
+//! follow its motion (the hands, under impedance against a zero target, yield until the
+//! motion-error detector stops the strategy). The cupboard's error with the estimator is printed,
+//! not asserted: this project does not reach the paper's 1.75° (measured 9.98° for 7°), because
+//! its 33 N·m about the grasp line exceeds the two wrists' 16 N·m pitch limits (README, gaps).
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -37,6 +37,10 @@ fn seven_degree_tilts_with_and_without_the_estimator() {
             rows.push((object, estimator, s["status"].clone(), achieved));
             if estimator {
                 assert_eq!(s["status"], "success", "{object} with the estimator: {s}");
+            }
+            if object == "cardboard_box" && estimator {
+                // Paper Table III: the box's error with the estimator is at most 0.28°.
+                assert!((achieved - 7.0).abs() <= 0.28, "box tilted to {achieved}°");
             }
             if object == "cupboard" && !estimator {
                 // Without eq. (29) the hands give way to the 20 kg cupboard's tipping moment:

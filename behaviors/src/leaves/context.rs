@@ -43,6 +43,10 @@ pub struct MissionConfig {
     pub lift_probe_impedance: ImpedanceParams,
     /// Eq. (27) gains while the tilt/slide probe pushes (see [`probe_impedance`]).
     pub push_probe_impedance: ImpedanceParams,
+    /// Rotational stiffness of the robot's grip, N·m/rad per hand, for strategies that ask for
+    /// grip compensation (`hands: {grip_compensation: true}`); a property of the hand, not of
+    /// the object (haul-sim models HRP-2's grip at 500 N·m/rad).
+    pub grip_rot_stiffness_nm_rad: f64,
 }
 
 /// The probes' hand impedance: compliant, so that the hands follow the object (eq. 16), with
@@ -93,6 +97,7 @@ impl Default for MissionConfig {
             hand_convention: reaching_convention(0.4, 0.0),
             lift_probe_impedance: probe_impedance(800.0),
             push_probe_impedance: probe_impedance(100.0),
+            grip_rot_stiffness_nm_rad: 500.0,
         }
     }
 }

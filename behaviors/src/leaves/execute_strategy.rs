@@ -196,13 +196,28 @@ impl ExecuteStrategy {
         } else {
             Vector3::z()
         };
+        // The strategy's hold (`hands:` in its YAML): stiffer rotation and grip compensation
+        // for strategies that hold the object at an angle; the controller's defaults otherwise.
+        let mut gains = m.controller.config().impedance;
+        if let Some(k) = strat.hands.rotation_stiffness_nm_rad {
+            for a in &mut gains.axes[3..] {
+                // Critically damped against the axis' mass, ζ = 1: D = 2 √(K M).
+                a.stiffness = k;
+                a.damping = 2.0 * (k * a.mass).sqrt();
+            }
+        }
+        let grip_k = strat
+            .hands
+            .grip_compensation
+            .then_some(m.config.grip_rot_stiffness_nm_rad);
         let c = &mut m.controller;
         c.follow_hand_trajectories(hands)
             .map_err(|e| format!("hands: {e}"))?;
         for s in Side::BOTH {
-            c.set_impedance(s, true).map_err(|e| e.to_string())?;
+            c.set_impedance_gains(s, gains).map_err(|e| e.to_string())?;
             c.set_estimator(s, estimator.then_some(dir))
                 .map_err(|e| e.to_string())?;
+            c.set_grip_compensation(s, grip_k);
         }
         c.watch_motion(PoseReference::Samples(displacement))
             .map_err(|e| e.to_string())?;
@@ -234,9 +249,11 @@ impl ExecuteStrategy {
     fn stop(ctx: &mut TickCtx<'_, MissionContext>) {
         let c = &mut ctx.user().controller;
         c.stop_watching();
+        // The hold reference is the command as it is, grip compensation included: no jump.
         c.hold();
         for s in Side::BOTH {
             let _ = c.set_estimator(s, None);
+            c.set_grip_compensation(s, None);
         }
     }
 

@@ -51,6 +51,25 @@ pub struct Strategy {
     pub grasp: GraspRule,
     /// Object motion r_i(t), eq. (1).
     pub motion: MotionSpec,
+    /// How the hands hold the object while executing (optional; the defaults suit lifting,
+    /// pushing, pivoting and tumbling).
+    #[serde(default)]
+    pub hands: HandsSpec,
+}
+
+/// A strategy's hold on the object during execution (`hands:` in the YAML).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HandsSpec {
+    /// Rotational stiffness of the hands' impedance, N·m/rad; absent: the controller's default.
+    /// A strategy that must hold the object at an angle (Table III's 7° tilt) sets it high, so
+    /// the hands do not yield to the object's moment about the grasp line.
+    #[serde(default)]
+    pub rotation_stiffness_nm_rad: Option<f64>,
+    /// Turn the hands back by the grip's rotational deflection (`Controller::
+    /// set_grip_compensation`, with the robot's grip stiffness from the mission config).
+    #[serde(default)]
+    pub grip_compensation: bool,
 }
 
 impl Strategy {

@@ -206,6 +206,23 @@ impl Controller {
                 }
                 None => reference,
             };
+            let command = match &mut self.grip_compensation[i] {
+                Some((k, tau)) if self.state.holding[i] => {
+                    let dt = self.config.dt_s;
+                    let a = dt / (super::GRIP_COMPENSATION_TAU_S + dt);
+                    *tau += a * (self.state.hand_wrench[i].torque - *tau);
+                    let mut turn = -*tau / *k;
+                    let n = turn.norm();
+                    if n > super::GRIP_COMPENSATION_MAX_RAD {
+                        turn *= super::GRIP_COMPENSATION_MAX_RAD / n;
+                    }
+                    Isometry3::from_parts(
+                        command.translation,
+                        nalgebra::UnitQuaternion::from_scaled_axis(turn) * command.rotation,
+                    )
+                }
+                _ => command,
+            };
             self.state.hand_command[i] = command;
             *target = Some(HandTarget::new(command));
         }
