@@ -1,28 +1,9 @@
 //! Object Leaving Floor Detection on synthetic signals shaped like Fig. 10.
 
 use haul_behaviors::spo::{LeavingFloorConfig, LeavingFloorDetector, LeavingFloorOutcome};
-use haul_behaviors::strategy::StrategySet;
-use std::path::Path;
 
-fn set() -> StrategySet {
-    StrategySet::load_dir(Path::new(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../trees/strategies"
-    )))
-    .unwrap()
-}
-
-/// Seeded uniform noise in [-a, a] (xorshift64*), so runs are reproducible.
-struct Noise(u64);
-impl Noise {
-    fn next(&mut self, a: f64) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        let u = (self.0.wrapping_mul(0x2545F4914F6CDD1D) >> 11) as f64 / (1u64 << 53) as f64;
-        a * (2.0 * u - 1.0)
-    }
-}
+mod common;
+use common::{Noise, shipped_strategies as set};
 
 const DT: f64 = 0.01; // the tree tick, s
 const RAMP: f64 = 6.0; // commanded force rate per hand, N/s (the leaf's default; 20 N in 3.3 s)

@@ -3,28 +3,9 @@
 use haul_behaviors::spo::{
     TiltSlideConfig, TiltSlideDetector, TiltSlideThresholds, TiltSlideVerdict,
 };
-use haul_behaviors::strategy::StrategySet;
-use std::path::Path;
 
-fn set() -> StrategySet {
-    StrategySet::load_dir(Path::new(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../trees/strategies"
-    )))
-    .unwrap()
-}
-
-/// Seeded uniform noise in [-a, a] (xorshift64*).
-struct Noise(u64);
-impl Noise {
-    fn next(&mut self, a: f64) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        let u = (self.0.wrapping_mul(0x2545F4914F6CDD1D) >> 11) as f64 / (1u64 << 53) as f64;
-        a * (2.0 * u - 1.0)
-    }
-}
+mod common;
+use common::{Noise, shipped_strategies as set};
 
 const DT: f64 = 0.01; // tree tick, s
 const V_PUSH: f64 = 0.05; // quasi-static hand push speed, m/s

@@ -1,4 +1,5 @@
-//! Helpers shared by the tests that use the project's HRP-2 model.
+//! Helpers shared by the behaviors tests: the project's HRP-2 model, its shipped strategies, and
+//! seeded noise for synthetic sensor signals.
 
 #![allow(dead_code)] // each test file uses a subset
 
@@ -43,4 +44,27 @@ pub fn half_sitting(m: &RobotModel) -> Vec<f64> {
         set(&format!("LARM_JOINT{i}"), mirrored);
     }
     q
+}
+
+/// The project's shipped strategies (`trees/strategies/`).
+pub fn shipped_strategies() -> haul_behaviors::strategy::StrategySet {
+    haul_behaviors::strategy::StrategySet::load_dir(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../trees/strategies"
+    )))
+    .unwrap()
+}
+
+/// Seeded uniform noise in [-a, a] (xorshift64*), so runs are reproducible.
+pub struct Noise(pub u64);
+
+impl Noise {
+    /// The next sample in [-a, a].
+    pub fn next(&mut self, a: f64) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        let u = (self.0.wrapping_mul(0x2545F4914F6CDD1D) >> 11) as f64 / (1u64 << 53) as f64;
+        a * (2.0 * u - 1.0)
+    }
 }
