@@ -71,8 +71,8 @@ fn the_tumble_strategy_tips_the_panel_past_its_balance_angle_within_arms_reach()
             travel_m = travel_m.max((h.translation.vector - s.translation.vector).norm());
         }
     }
-    // A turn by `tip` about an edge 0.95 m below the grasp moves it 0.95 x tip (0.114 m at
-    // 0.12 rad); 0.15 m is the reach the robot has without stepping.
+    // A turn by `tip` about an edge 0.95 m below the grasp moves it 0.95 x tip (0.1425 m at
+    // 0.15 rad); 0.15 m is the reach the robot has without stepping.
     assert!(travel_m <= 0.15, "hands travel {travel_m} m");
     println!(
         "balance {:.2} deg, tip {:.2} deg, grasp `{}`, hand travel {travel_m:.3} m",
@@ -153,7 +153,7 @@ fn the_panel_is_tumbled_onto_its_front_face_in_the_sim() {
 
     // The hands did only the tip: halted five control periods (0.05 s) before the strategy
     // ends, in its final hold, the panel is past its balance angle but far from lying down
-    // (the plan holds it at 6.9 deg; 20 deg, under a quarter of the 90, separates "the hands
+    // (the plan holds it at 8.6 deg; 20 deg, under a quarter of the 90, separates "the hands
     // tipped it" from "the hands turned it").
     let t_exec = success_time_s(&trace, "Tumble/tumble/execute_strategy");
     let halt = format!("{:.2}", t_exec - 0.05);

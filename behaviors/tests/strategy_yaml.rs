@@ -36,13 +36,13 @@ fn shipped_strategies_load_in_paper_priority_order() {
     assert_eq!(v[2], Entry::Equal(Value::Number(0.0)));
     assert_eq!(v[5], Entry::DontCare);
     // Tumble is a single tip over the front bottom edge, past a tall thin object's balance angle
-    // (0.12 rad; gravity finishes the 90°, see trees/strategies/tumble.yaml).
+    // (0.15 rad; gravity finishes the 90°, see trees/strategies/tumble.yaml).
     let tumble = set.get("tumble").unwrap();
     match tumble.motion.steps[0] {
         Step::Rotate(r) => {
             assert_eq!(r.about, HullFeature::FrontBottomEdge);
             assert_eq!(r.axis, AxisSpec::Edge);
-            assert!((r.angle_rad - 0.12).abs() < 1e-15);
+            assert!((r.angle_rad - 0.15).abs() < 1e-15);
         }
         other => panic!("expected a rotation, got {other:?}"),
     }
@@ -156,4 +156,21 @@ fn duplicate_priority_is_rejected() {
 fn missing_file_is_an_error_not_a_panic() {
     let e = Strategy::from_file(Path::new("/nonexistent/x.yaml")).expect_err("no file");
     assert!(e.to_string().contains("/nonexistent/x.yaml"), "{e}");
+}
+
+#[test]
+fn hands_stiffness_must_be_positive_and_parses_when_given() {
+    let ok = format!("{GOOD}hands: {{ translation_stiffness_n_m: 2000.0 }}\n");
+    let s = Strategy::from_yaml_str(&ok, "ok.yaml").expect("parses");
+    assert_eq!(s.hands.translation_stiffness_n_m, Some(2000.0));
+    assert_eq!(s.hands.rotation_stiffness_nm_rad, None);
+    for (field, v) in [
+        ("translation_stiffness_n_m", "-5.0"),
+        ("rotation_stiffness_nm_rad", "0.0"),
+    ] {
+        let src = format!("{GOOD}hands: {{ {field}: {v} }}\n");
+        let e = Strategy::from_yaml_str(&src, "bad.yaml").expect_err("must fail");
+        assert!(e.to_string().starts_with("bad.yaml"), "{e}");
+        assert!(e.message.contains(field), "{e}");
+    }
 }

@@ -4,6 +4,10 @@
 //! substep (`warmstart_impulse`, `warmstart_tangent_world`); divided by the substep length they
 //! are the force that acted at the end of the step. With one substep this equals the step total
 //! the issue measured (foot Fz summed to m*g exactly).
+//!
+//! The world uses rapier's per-point Coulomb friction model (`FrictionModel::Coulomb`, set in
+//! `World::new`). Under the default `Simplified` model every point of a manifold stores the
+//! manifold's one friction impulse, so summing points counted it once per point.
 
 use nalgebra::Vector3;
 use rapier3d_f64::prelude::*;
@@ -41,9 +45,13 @@ pub(crate) fn forces_on(
                 let Some(pt) = m.points.get(sc.contact_indices()[0] as usize) else {
                     continue;
                 };
-                let imp = n * pt.data.warmstart_impulse + pt.data.warmstart_tangent_world;
-                // The solver's impulse acts on collider 2 along +normal (normal points from
-                // 1 to 2), so collider 1 receives its negative.
+                // The solver's normal impulse acts on collider 2 along +normal (the normal points
+                // from 1 to 2); its world friction impulse is the one collider 1 receives, so
+                // collider 2 receives its negative (checked against statics in
+                // `tests/floor_friction_readout.rs`: with the opposite sign the floor's friction
+                // pushed a pushed box further along).
+                let imp = n * pt.data.warmstart_impulse - pt.data.warmstart_tangent_world;
+                // Collider 1 receives the negative of what collider 2 receives.
                 let f = to_na(imp) / h_s;
                 let force = if first { -f } else { f };
                 let (p1, p2) = m.data.solver_contact_world_points(sc, &world.bodies);

@@ -108,6 +108,15 @@ impl World {
         p.num_internal_pgs_iterations = config.pgs_iterations;
         // Without friction in the bias pass the feet creep in yaw (issue 5).
         p.friction_in_bias_pass = true;
+        // Per-point Coulomb friction: rapier's default `Simplified` model solves one friction
+        // force per manifold plus a twist, not the paper's Coulomb contact at a pivot corner.
+        p.friction_model = FrictionModel::Coulomb;
+        // Contact points are reused until the pair has moved 2 mm (rapier's default: 5 cm).
+        // Reused points keep their lever arms, so an object tipping over an edge held the old
+        // contact point still and the real edge slid 3-4 cm towards the robot against friction
+        // (measured on the cupboard tipped 0.05 rad). 2 mm makes the single-step foot-force
+        // reading jitter by up to 2 % about an exact mean (`tests/standing.rs`).
+        p.normalized_contact_recycle_distance = 0.002;
 
         let floor_body = phys.bodies.insert(
             RigidBodyBuilder::fixed()

@@ -20,38 +20,51 @@ fn stands_ten_seconds_with_consistent_sensors() {
     let drift = (gt.waist.translation.vector - waist0).norm();
     assert!(drift < 1e-3, "waist drift {drift} m");
 
-    let s = world.sensors();
     let weight = 58.0 * haul_sim::world::GRAVITY_M_S2;
-    let fz: f64 = s.ankle.iter().map(|w| w.force_n.z).sum();
-    // Standing still, the floor carries the whole weight: 1 % (issue 5).
+    // Standing still, the floor carries the whole weight: 1 % (issue 5), for the mean over
+    // 0.1 s, as a force sensor's 10 Hz filter would report it. The single-step reading jitters
+    // by up to 2 % around that mean: the sim refreshes contact points every 2 mm of relative
+    // motion (`World::new`), and each refresh re-splits the feet's normal impulses (measured
+    // over 1 s: mean 568.98 N = m g, range 560.5-578.5 N).
+    let mut fz_samples = Vec::new();
+    let mut zmp_mean = Vector3::zeros();
+    for _ in 0..100 {
+        common::hold(&mut world, &q, 0.001, 0.0, [GripCommand::Keep; 2]);
+        let s = world.sensors();
+        fz_samples.push(s.ankle.iter().map(|w| w.force_n.z).sum::<f64>());
+        zmp_mean += sensor_zmp(&world, &s) / 100.0;
+    }
+    let fz = fz_samples.iter().sum::<f64>() / fz_samples.len() as f64;
     assert!(
         (fz - weight).abs() < 0.01 * weight,
-        "foot Fz sum {fz} vs m g {weight}"
+        "foot Fz sum, 0.1 s mean, {fz} vs m g {weight}"
     );
+    for f in &fz_samples {
+        assert!(
+            (f - weight).abs() < 0.02 * weight,
+            "foot Fz sum {f} vs m g {weight}"
+        );
+    }
+    let s = world.sensors();
+    let gt = world.ground_truth();
     assert!(
         s.ankle.iter().all(|w| w.force_n.z > 0.2 * weight),
         "both feet loaded: {:?}",
         s.ankle
     );
 
-    // ZMP from the two sensors: in each sole frame p = (-tau_y / f_z, tau_x / f_z, 0).
-    let mut num = Vector3::zeros();
-    for (w, name) in s.ankle.iter().zip(["LLEG_FT", "RLEG_FT"]) {
-        let pose = world.frame_pose(name).expect("frame");
-        let local = Point3::new(
-            -w.torque_nm.y / w.force_n.z,
-            w.torque_nm.x / w.force_n.z,
-            0.0,
-        );
-        num += (pose * local).coords * w.force_n.z;
-    }
-    let zmp = num / fz;
-    // Statics: standing still, the ZMP is the CoM's ground projection; 5 mm (issue 5).
-    let d = ((zmp - gt.com_m).xy()).norm();
-    assert!(d < 5e-3, "sensor ZMP {zmp:?} vs CoM {:?}: {d} m", gt.com_m);
+    // Statics: standing still, the ZMP is the CoM's ground projection; 5 mm (issue 5), for the
+    // 0.1 s mean (the single-step jitter above moves it by about 1 mm).
+    let d = ((zmp_mean - gt.com_m).xy()).norm();
+    assert!(
+        d < 5e-3,
+        "sensor ZMP {zmp_mean:?} vs CoM {:?}: {d} m",
+        gt.com_m
+    );
     eprintln!(
         "standing: tracking {err:.3e} rad, drift {drift:.3e} m, Fz sum {fz:.2} N vs m g {weight:.2} N, sensor ZMP - CoM {d:.2e} m"
     );
+    let zmp = sensor_zmp(&world, &s);
     let gz = gt.zmp_m.expect("ground-truth ZMP");
     // Same contact forces, but the sole frames sit a contact penetration (~0.2 mm) below the
     // contact points, so the sensor formula is off by penetration * f_t / f_z: micrometres while
@@ -87,4 +100,22 @@ fn stands_ten_seconds_with_consistent_sensors() {
     for w in &s.wrist {
         assert!(w.force_n.norm() < 1e-9, "free wrist reads {:?}", w.force_n);
     }
+}
+
+/// ZMP from the two ankle sensors: in each sole frame p = (-tau_y / f_z, tau_x / f_z, 0), then
+/// the force-weighted mean in the world.
+fn sensor_zmp(world: &World, s: &haul_sim::Sensors) -> Vector3<f64> {
+    let mut num = Vector3::zeros();
+    let mut fz = 0.0;
+    for (w, name) in s.ankle.iter().zip(["LLEG_FT", "RLEG_FT"]) {
+        let pose = world.frame_pose(name).expect("frame");
+        let local = Point3::new(
+            -w.torque_nm.y / w.force_n.z,
+            w.torque_nm.x / w.force_n.z,
+            0.0,
+        );
+        num += (pose * local).coords * w.force_n.z;
+        fz += w.force_n.z;
+    }
+    num / fz
 }

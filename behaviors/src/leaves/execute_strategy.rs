@@ -199,6 +199,13 @@ impl ExecuteStrategy {
         // The strategy's hold (`hands:` in its YAML): stiffer rotation and grip compensation
         // for strategies that hold the object at an angle; the controller's defaults otherwise.
         let mut gains = m.controller.config().impedance;
+        if let Some(k) = strat.hands.translation_stiffness_n_m {
+            for a in &mut gains.axes[..3] {
+                // Critically damped against the axis' mass, ζ = 1: D = 2 √(K M).
+                a.stiffness = k;
+                a.damping = 2.0 * (k * a.mass).sqrt();
+            }
+        }
         if let Some(k) = strat.hands.rotation_stiffness_nm_rad {
             for a in &mut gains.axes[3..] {
                 // Critically damped against the axis' mass, ζ = 1: D = 2 √(K M).

@@ -61,6 +61,12 @@ pub struct Strategy {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct HandsSpec {
+    /// Translational stiffness of the hands' impedance, N/m; absent: the controller's default
+    /// (400 N/m). The damping is set for ζ = 1 against the axis' virtual mass. A strategy that
+    /// moves the hands sideways against a load (pivoting's roll onto one corner) sets it high,
+    /// so the hands do not yield the motion away.
+    #[serde(default)]
+    pub translation_stiffness_n_m: Option<f64>,
     /// Rotational stiffness of the hands' impedance, N·m/rad; absent: the controller's default.
     /// A strategy that must hold the object at an angle (Table III's 7° tilt) sets it high, so
     /// the hands do not yield to the object's moment about the grasp line.
@@ -79,6 +85,26 @@ impl Strategy {
             serde_yaml::from_str(src).map_err(|e| StrategyError::from_yaml(origin, &e))?;
         if s.name.trim().is_empty() {
             return Err(StrategyError::new(origin, "strategy name is empty"));
+        }
+        let stiffnesses = [
+            (
+                "translation_stiffness_n_m",
+                s.hands.translation_stiffness_n_m,
+            ),
+            (
+                "rotation_stiffness_nm_rad",
+                s.hands.rotation_stiffness_nm_rad,
+            ),
+        ];
+        for (field, k) in stiffnesses {
+            if let Some(k) = k
+                && !(k.is_finite() && k > 0.0)
+            {
+                return Err(StrategyError::new(
+                    origin,
+                    format!("hands.{field} must be a finite number > 0, got {k}"),
+                ));
+            }
         }
         Ok(s)
     }
