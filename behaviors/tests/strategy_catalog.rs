@@ -53,15 +53,15 @@ fn planned_motions_meet_issue_4_distances_for_every_object() {
             }
             match s.name.as_str() {
                 "push" => assert!(dx >= 0.15, "{}: push moves {dx}", obj.name()),
-                // The pivot plan is cut to what the arms reach without stepping (see
-                // trees/strategies/pivot.yaml): 3 cycles x 2 turns of 0.08 rad advance about
-                // 2 x 3 x w x 0.08 = 0.06 m for the narrowest objects (w = 0.125 m), less than
-                // issue 4's 0.10 m (named in the closing note). 5% below that estimate covers
-                // the footprint geometry the formula leaves out.
+                // Issue 4: a pivot moves the object at least 0.10 m. Planned: 6 cycles x 2 turns
+                // of 0.08 rad advance about 2 x 6 x w x 0.08 (w = half the width, 0.125 m for
+                // the narrowest objects: 0.12 m). Executed, the strategy may stop earlier, when
+                // the arms reach no further (`until_out_of_reach`, trees/strategies/pivot.yaml).
                 "pivot" => {
                     let w = 0.5 * span;
+                    assert!(dx >= 0.10, "{}: pivot plans {dx} m", obj.name());
                     assert!(
-                        dx >= 0.95 * 6.0 * w * 0.08,
+                        dx >= 0.95 * 12.0 * w * 0.08,
                         "{}: pivot moves {dx}",
                         obj.name()
                     )

@@ -1,23 +1,30 @@
 # Pivoting (paper Sec. III-B, Table I; Yoshida et al., paper ref. [3]): tip the object onto one
-# front bottom corner, turn it about the vertical through that corner, put it down; alternate
-# corners so that it "walks" forward. Proved by the Object Tilt / Slide Detection when the
-# object tilts.
+# front bottom corner, turn it about the vertical through that corner, put it back on its front
+# edge; alternate corners so that it "walks" forward. Proved by the Object Tilt / Slide
+# Detection when the object tilts.
 #
 # Onto one corner, not one edge: tipped forward only, the object stands on both front corners,
 # and a turn about one of them drags the other over the floor against mu N / 2 (about 60 N for
 # the cupboard), which the hands cannot give; the turn stalled (measured: 0.05 of 0.08 rad). So
-# each half-cycle tips forward 0.05 rad over the front edge, then rolls 0.03 rad over the pivot
-# corner to lift the other front corner (by width x 0.03, 1 cm on the cupboard), turns, and
-# undoes both. Held on one corner, the hands carry the gravity moment about it, m g times the
-# CoM's horizontal distance from the corner over the grasp height: about 35 N forward and 35 N
-# sideways for the cupboard. The hands' impedance is stiffened to 2000 N/m for that (`hands:`
-# below): at the default 400 N/m the sideways force took the 3 cm roll back out of the motion
-# and the corner rose 2 mm instead of 10.
+# a cycle tips forward 0.05 rad over the front edge, rolls 0.03 rad over the left corner (the
+# right corner rises by width x 0.03, 1 cm on the cupboard), turns 0.08 rad about it, rolls
+# back, does the mirror image about the right corner, and sets the object down. Held on one
+# corner, the hands carry the gravity moment about it: m g times the CoM's horizontal distance
+# from the corner over the grasp height, about 35 N forward and 35 N sideways for the cupboard.
+# The hands' impedance is stiffened to 2000 N/m for that (`hands:` below): at the default
+# 400 N/m the sideways force took the 3 cm roll back out of the motion and the corner rose 2 mm
+# instead of 10.
 #
 # Per corner turn of gamma the footprint centre advances by about (width / 2) gamma, so a cycle
-# of two turns advances width x gamma: 0.028 m for the cupboard (0.353 m wide) at 0.08 rad.
-# The robot does not step, so every hand stays within arm's reach: a turn of gamma about a far
-# corner swings a hand at distance r from it by r * gamma (0.03 m for the cupboard).
+# of two turns advances width x gamma: 0.020 m for the PC case and the speaker cabinet (0.25 m
+# wide) at 0.08 rad, 0.028 m for the cupboard. Six cycles plan 0.12-0.19 m.
+#
+# Each cycle is planned from where the hands say the object is (execute_strategy), and
+# `keep_heading` lets the last turn of a cycle take back the heading lost so far. The robot
+# does not step, so every hand stays within arm's reach only for a while: `until_out_of_reach`
+# ends the strategy (successfully, with a note) when the next cycle is out of reach, where a
+# robot that steps would step. A turn of gamma about a far corner swings a hand at distance r
+# from it by r gamma (0.04 m for the cupboard's far hand).
 name: pivot
 priority: 3
 description: "Alternate rotations about the front bottom corners, object tipped onto one corner."
@@ -30,20 +37,21 @@ key_motion:
   displacement: { v: ["*", "*", "*", "*", ">$theta_h_th", "*"] }
 grasp: highest               # Sec. III-D 2 / Fig. 6: tilting needs less force high
 motion:
-  cycles: 3
+  cycles: 6
+  keep_heading: true
+  until_out_of_reach: true
   steps:
-    # left front corner: tip forward onto the front edge, roll onto the left corner (the right
-    # corner rises: negative about +x), turn about the corner, undo the roll and the tip
+    # tip forward onto the front edge
     - rotate: { about: front_bottom_edge, angle_rad: 0.05, duration_s: 0.8 }
+    # left front corner: roll onto it (negative about +x lifts the right corner), turn, roll back
     - rotate: { about: left_front_corner, axis: [1, 0, 0], angle_rad: -0.03, duration_s: 0.8 }
     - rotate: { about: left_front_corner, axis: vertical, angle_rad: 0.08, duration_s: 1.2 }
     - rotate: { about: left_front_corner, axis: [1, 0, 0], angle_rad: 0.03, duration_s: 0.8 }
-    - rotate: { about: front_bottom_edge, angle_rad: -0.05, duration_s: 0.8 }
     # right front corner: the mirror image, turning back to the original heading
-    - rotate: { about: front_bottom_edge, angle_rad: 0.05, duration_s: 0.8 }
     - rotate: { about: right_front_corner, axis: [1, 0, 0], angle_rad: 0.03, duration_s: 0.8 }
     - rotate: { about: right_front_corner, axis: vertical, angle_rad: -0.08, duration_s: 1.2 }
     - rotate: { about: right_front_corner, axis: [1, 0, 0], angle_rad: -0.03, duration_s: 0.8 }
+    # set it down on its base
     - rotate: { about: front_bottom_edge, angle_rad: -0.05, duration_s: 0.8 }
 # Stiff hands for the sideways holding force of the roll onto one corner (see the top).
 hands: { translation_stiffness_n_m: 2000.0 }

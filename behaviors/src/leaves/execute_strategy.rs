@@ -7,9 +7,16 @@
 //!    impedance on, the target-force estimator of eq. (29) on along the operational direction,
 //!    and the motion-error detector watching the object's expected displacement.
 //!
-//! It is Running until the motion ends, then updates the believed object pose and succeeds. It
-//! fails on a motion error or a hand separation reported by the detector, or on a refused
-//! request, writing which to `failure` (`motion_error`, `hand_separation`, `refused`).
+//! The strategy's cycles run one at a time: each cycle is planned from the object's believed
+//! pose at its start, and at its end the believed pose is re-estimated from the held hands
+//! ([`ExecuteStrategy`]'s `believed_after_cycle`), so what one cycle loses (a turn that fell
+//! short, a base that slid) is not carried into the next as an error, and the motion-error
+//! detector watches each cycle from where it began. Eq. (29)'s estimator keeps its target
+//! force across cycles (its index j counts them).
+//!
+//! It is Running until the last cycle ends, then succeeds. It fails on a motion error or a hand
+//! separation reported by the detector, or on a refused request, writing which to `failure`
+//! (`motion_error`, `hand_separation`, `refused`).
 //!
 //! # Samples
 //! `PoseReference::Samples` interpolates piecewise with a minimum-jerk phase, so samples sit at
@@ -25,6 +32,7 @@ use haul_engine::{
 };
 use nalgebra::{Isometry3, Vector3};
 
+use crate::control::controller::ControlError;
 use crate::control::motion_error::MotionEvent;
 use crate::control::pose_reference::PoseReference;
 use crate::leaves::context::MissionContext;
@@ -70,6 +78,143 @@ struct Run {
     end_s: f64,
     events_seen: usize,
     name: String,
+    /// The strategy's motion, one cycle of it per plan.
+    motion: crate::strategy::MotionSpec,
+    /// The object's heading (yaw about world z) when the strategy started, rad.
+    heading0_rad: f64,
+    /// The cycle running now (1-based) and the number of cycles.
+    cycle: usize,
+    cycles: usize,
+}
+
+/// One cycle's plan, with the hands' trajectories and the motion watch handed to the controller.
+struct CyclePlan {
+    plan: MotionPlan,
+    corr: [Isometry3<f64>; 2],
+}
+
+/// Why a cycle could not start.
+struct CycleRefused {
+    /// The whole-body IK found a hand pose of the cycle out of reach.
+    out_of_reach: bool,
+    message: String,
+}
+
+impl From<String> for CycleRefused {
+    fn from(message: String) -> Self {
+        CycleRefused {
+            out_of_reach: false,
+            message,
+        }
+    }
+}
+
+/// Plans one cycle of `motion` from the object's believed pose, starting at `t0`, and hands it
+/// to the controller: the hands' sampled trajectories and the motion-error watch.
+fn begin_cycle(
+    m: &mut MissionContext,
+    motion: &crate::strategy::MotionSpec,
+    heading0_rad: f64,
+    pair: &crate::object_model::GraspPair,
+    conv: &HandConvention,
+    t0: f64,
+    first: bool,
+) -> Result<CyclePlan, CycleRefused> {
+    let pose0 = *m.object.pose();
+    let mut steps = motion.steps.clone();
+    if motion.keep_heading {
+        // The heading lost since the strategy started, taken back by the cycle's last turn
+        // about the vertical, at most half of it (its reach was planned for that turn).
+        let lost = wrap_angle(pose0.rotation.euler_angles().2 - heading0_rad);
+        if let Some(Step::Rotate(r)) = steps
+            .iter_mut()
+            .rev()
+            .find(|s| matches!(s, Step::Rotate(r) if r.axis == crate::strategy::AxisSpec::Vertical))
+        {
+            let cap = 0.5 * r.angle_rad.abs();
+            r.angle_rad -= lost.clamp(-cap, cap);
+        }
+    }
+    let one = crate::strategy::MotionSpec {
+        cycles: 1,
+        steps,
+        ..motion.clone()
+    };
+    let plan = MotionPlan::new(&one, &m.object, &pose0, t0)
+        .map_err(|e| CycleRefused::from(e.to_string()))?;
+    let nominal0 = hand_poses(&pose0, pair, conv);
+    // Where the new trajectory starts. The first cycle starts at the hands' commands: the
+    // strategy's impedance is built afresh right after, with a zero offset, so the command is
+    // where the reference must begin. A later cycle starts at the hands' references: the
+    // running impedance keeps its offset of eq. (27) and adds it on top of the new trajectory
+    // (starting at the command, a cycle that ended under 20 N at 2000 N/m jumped 1 cm and the
+    // grasp slipped, measured).
+    let c = &m.controller;
+    let cmd0: [Isometry3<f64>; 2] = std::array::from_fn(|i| {
+        let s = if i == 0 { Side::Left } else { Side::Right };
+        let command = c.state().hand_command[i];
+        if first {
+            command
+        } else {
+            c.hand_reference(s).unwrap_or(command)
+        }
+    });
+    let corr: [Isometry3<f64>; 2] = std::array::from_fn(|i| nominal0[i].inverse() * cmd0[i]);
+    let times = sample_times(t0, &one.steps, 1);
+    let mut hands: [Vec<(f64, Isometry3<f64>)>; 2] = [Vec::new(), Vec::new()];
+    let mut displacement = Vec::with_capacity(times.len());
+    for &t in &times {
+        let pose = plan.sample(t).pose;
+        let hp = hand_poses(&pose, pair, conv);
+        for (i, h) in hands.iter_mut().enumerate() {
+            h.push((t, hp[i] * corr[i]));
+        }
+        displacement.push((t, pose * pose0.inverse()));
+    }
+    let c = &mut m.controller;
+    c.follow_hand_trajectories(hands)
+        .map_err(|e| CycleRefused {
+            out_of_reach: matches!(e, ControlError::OutOfReach { .. }),
+            message: format!("hands: {e}"),
+        })?;
+    c.watch_motion(PoseReference::Samples(displacement))
+        .map_err(|e| CycleRefused::from(e.to_string()))?;
+    Ok(CyclePlan { plan, corr })
+}
+
+/// `a` wrapped into (−π, π], rad.
+fn wrap_angle(a: f64) -> f64 {
+    let w = a.rem_euclid(std::f64::consts::TAU);
+    if w > std::f64::consts::PI {
+        w - std::f64::consts::TAU
+    } else {
+        w
+    }
+}
+
+/// The object's pose at the end of a cycle, from the held hands: the plan's end pose turned
+/// about the vertical by the heading error of the line between the two hands, and moved to
+/// where the hands hold the grasp points. Tilt and height stay the plan's: a hand's orientation
+/// and height carry the grasp's compliance (a 0.02 rad give at a grasp 1 m up would misplace
+/// the base by 2 cm), while the two hands' positions fix the heading and the horizontal place.
+fn believed_after_cycle(m: &MissionContext, run: &Run) -> Isometry3<f64> {
+    let plan_end = run.plan.end_pose();
+    let measured = m.controller.state().hand_pose;
+    let held: [Vector3<f64>; 2] =
+        std::array::from_fn(|i| (measured[i] * run.corr[i].inverse()).translation.vector);
+    let points = [Vector3::from(run.pair.left), Vector3::from(run.pair.right)];
+    let planned = plan_end.rotation * (points[0] - points[1]);
+    let seen = held[0] - held[1];
+    let dyaw =
+        (planned.x * seen.y - planned.y * seen.x).atan2(planned.x * seen.x + planned.y * seen.y);
+    let rot =
+        nalgebra::UnitQuaternion::from_axis_angle(&Vector3::z_axis(), dyaw) * plan_end.rotation;
+    let mut t = 0.5
+        * (0..2)
+            .map(|i| held[i] - rot * points[i])
+            .sum::<Vector3<f64>>();
+    t.z = plan_end.translation.vector.z;
+    Isometry3::from_parts(nalgebra::Translation3::from(t), rot)
 }
 
 /// Sample times of the plan: step boundaries, rotations cut into pieces.
@@ -160,23 +305,11 @@ impl ExecuteStrategy {
             .ok_or_else(|| format!("object `{}` has no grasp pair `{grasp}`", m.object.name()))?
             .clone();
         let pose0 = *m.object.pose();
-        let plan =
-            MotionPlan::new(&strat.motion, &m.object, &pose0, t0).map_err(|e| e.to_string())?;
         let conv: HandConvention = m.config.hand_convention;
-        let nominal0 = hand_poses(&pose0, &pair, &conv);
-        let cmd0 = m.controller.state().hand_command;
-        let corr: [Isometry3<f64>; 2] = std::array::from_fn(|i| nominal0[i].inverse() * cmd0[i]);
-        let times = sample_times(t0, &strat.motion.steps, strat.motion.cycles);
-        let mut hands: [Vec<(f64, Isometry3<f64>)>; 2] = [Vec::new(), Vec::new()];
-        let mut displacement = Vec::with_capacity(times.len());
-        for &t in &times {
-            let pose = plan.sample(t).pose;
-            let hp = hand_poses(&pose, &pair, &conv);
-            for (i, h) in hands.iter_mut().enumerate() {
-                h.push((t, hp[i] * corr[i]));
-            }
-            displacement.push((t, pose * pose0.inverse()));
-        }
+        let heading0_rad = pose0.rotation.euler_angles().2;
+        let CyclePlan { plan, corr } =
+            begin_cycle(m, &strat.motion, heading0_rad, &pair, &conv, t0, true)
+                .map_err(|e| e.message)?;
         // Operational direction of eq. (29): against the hands' motion over the strategy's
         // first step, the motion that loads the object first (raise: the weight; translate:
         // friction; rotate about an edge: the tipping moment, whose force at the hands is along
@@ -218,23 +351,19 @@ impl ExecuteStrategy {
             .grip_compensation
             .then_some(m.config.grip_rot_stiffness_nm_rad);
         let c = &mut m.controller;
-        c.follow_hand_trajectories(hands)
-            .map_err(|e| format!("hands: {e}"))?;
         for s in Side::BOTH {
             c.set_impedance_gains(s, gains).map_err(|e| e.to_string())?;
             c.set_estimator(s, estimator.then_some(dir))
                 .map_err(|e| e.to_string())?;
             c.set_grip_compensation(s, grip_k);
         }
-        c.watch_motion(PoseReference::Samples(displacement))
-            .map_err(|e| e.to_string())?;
         let events_seen = c.state().events.len();
+        let cycles = strat.motion.cycles;
         m.record.note(
             t0,
             format!(
-                "execute_strategy: {name} with grasp `{grasp}`, {} samples until t = {:.2} s, estimator {} along {:?}",
-                times.len(),
-                plan.end_time_s(),
+                "execute_strategy: {name} with grasp `{grasp}`, {cycles} cycle(s) of {:.2} s, each planned from the believed pose, estimator {} along {:?}",
+                plan.end_time_s() - t0,
                 if estimator { "on" } else { "off" },
                 [dir.x, dir.y, dir.z]
             ),
@@ -249,6 +378,10 @@ impl ExecuteStrategy {
             start_z_m: pose0.translation.vector.z,
             events_seen,
             name: name.to_string(),
+            motion: strat.motion.clone(),
+            heading0_rad,
+            cycle: 1,
+            cycles,
         });
         Ok(())
     }
@@ -373,8 +506,67 @@ impl ExecuteStrategy {
         }
         let c = &ctx.user().controller;
         if now >= run.end_s && c.hand_settled(Side::Left) && c.hand_settled(Side::Right) {
-            let pose = run.plan.end_pose();
+            let pose = believed_after_cycle(ctx.user(), run);
             ctx.user().set_object_pose(pose);
+            if run.cycle < run.cycles {
+                let m = ctx.user();
+                let t0 = now + START_DELAY_S;
+                match begin_cycle(
+                    m,
+                    &run.motion,
+                    run.heading0_rad,
+                    &run.pair,
+                    &run.conv,
+                    t0,
+                    false,
+                ) {
+                    Ok(CyclePlan { plan, corr }) => {
+                        let off = pose.translation.vector - run.plan.end_pose().translation.vector;
+                        let dyaw = (pose.rotation * run.plan.end_pose().rotation.inverse())
+                            .euler_angles()
+                            .2;
+                        m.record.note(
+                            now,
+                            format!(
+                                "execute_strategy: {}: cycle {} of {} done, object believed {:+.3} m, {:+.3} m, {:+.3} rad off its plan (heading {:+.3} rad from the start); cycle {} planned from there",
+                                run.name,
+                                run.cycle,
+                                run.cycles,
+                                off.x,
+                                off.y,
+                                dyaw,
+                                wrap_angle(pose.rotation.euler_angles().2 - run.heading0_rad),
+                                run.cycle + 1
+                            ),
+                        );
+                        run.end_s = plan.end_time_s();
+                        run.plan = plan;
+                        run.corr = corr;
+                        run.cycle += 1;
+                        run.events_seen = m.controller.state().events.len();
+                        return Status::Running;
+                    }
+                    Err(e) if e.out_of_reach && run.motion.until_out_of_reach => {
+                        m.record.note(
+                            now,
+                            format!(
+                                "execute_strategy: {}: cycle {} of {} is out of the arms' reach; the strategy ends after {} cycle(s) (a robot that steps would step here)",
+                                run.name,
+                                run.cycle + 1,
+                                run.cycles,
+                                run.cycle
+                            ),
+                        );
+                    }
+                    Err(e) => {
+                        let name = run.name.clone();
+                        Self::stop(ctx);
+                        self.run = None;
+                        let _ = ctx.write(&self.failure_out, Rc::from("refused"));
+                        return fail(ctx, "execute_strategy", format!("{name}: {}", e.message));
+                    }
+                }
+            }
             Self::stop(ctx);
             self.run = None;
             let _ = ctx.write(&self.failure_out, Rc::from("none"));

@@ -3,6 +3,8 @@
 //! ```yaml
 //! motion:
 //!   cycles: 3                      # the step list is repeated this many times
+//!   keep_heading: false            # true: each cycle's last vertical turn corrects the heading
+//!   until_out_of_reach: false      # true: cycles is a maximum, stop when the arms reach no more
 //!   steps:
 //!     - translate: { by_m: [0.06, 0, 0], frame: heading, duration_s: 3.0 }
 //!     - rotate: { about: front_bottom_edge, angle_rad: 1.5708, duration_s: 4.0 }
@@ -283,6 +285,10 @@ impl Step {
 #[serde(deny_unknown_fields)]
 struct RawMotion {
     cycles: usize,
+    #[serde(default)]
+    keep_heading: bool,
+    #[serde(default)]
+    until_out_of_reach: bool,
     #[serde(with = "serde_yaml::with::singleton_map_recursive")]
     steps: Vec<Step>,
 }
@@ -295,6 +301,17 @@ pub struct MotionSpec {
     pub cycles: usize,
     /// One cycle's steps, in order.
     pub steps: Vec<Step>,
+    /// `keep_heading: true`: the executor plans each cycle from the object's believed pose and
+    /// corrects the cycle's last turn about the vertical by the heading the object has lost
+    /// since the strategy started (by at most half that turn), so that a motion whose turns
+    /// cancel (pivoting's alternate corners) walks straight instead of drifting. Default false.
+    pub keep_heading: bool,
+    /// `until_out_of_reach: true`: `cycles` is a maximum. When a later cycle's plan is out of
+    /// the arms' reach (the whole-body IK refuses it), the strategy ends, successfully, after
+    /// the cycles done, and says so in the mission notes: the robot does not step, and one that
+    /// did would step there. The first cycle must be reachable. Default false (an unreachable
+    /// cycle is a refusal).
+    pub until_out_of_reach: bool,
 }
 
 impl TryFrom<RawMotion> for MotionSpec {
@@ -309,6 +326,8 @@ impl TryFrom<RawMotion> for MotionSpec {
         Ok(MotionSpec {
             cycles: r.cycles,
             steps: r.steps,
+            keep_heading: r.keep_heading,
+            until_out_of_reach: r.until_out_of_reach,
         })
     }
 }

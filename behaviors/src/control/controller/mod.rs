@@ -342,6 +342,13 @@ impl Controller {
         Ok(())
     }
 
+    /// A hand's reference pose now (world frame): the trajectory or hold it follows, before the
+    /// impedance offset of eq. (27) and the grip compensation are added to make the command.
+    /// `None` for a free hand.
+    pub fn hand_reference(&self, side: Side) -> Option<Isometry3<f64>> {
+        self.hands[side.index()].at(self.state.time_s)
+    }
+
     /// Holds every hand where it is commanded now.
     pub fn hold(&mut self) {
         for s in Side::BOTH {
