@@ -174,3 +174,20 @@ fn hands_stiffness_must_be_positive_and_parses_when_given() {
         assert!(e.message.contains(field), "{e}");
     }
 }
+
+#[test]
+fn motion_options_default_off_and_parse() {
+    let s = Strategy::from_yaml_str(GOOD, "good.yaml").expect("parses");
+    assert!(!s.motion.keep_heading && !s.motion.until_out_of_reach);
+    let src = GOOD.replacen(
+        "cycles: 2",
+        "cycles: 2\n  keep_heading: true\n  until_out_of_reach: true",
+        1,
+    );
+    assert_ne!(src, GOOD, "test set-up: `cycles: 2` not in GOOD");
+    let s = Strategy::from_yaml_str(&src, "opts.yaml").expect("parses");
+    assert!(s.motion.keep_heading && s.motion.until_out_of_reach);
+    let e = error_of("cycles: 2", "cycles: 2\n  keep_headings: true");
+    assert!(e.message.contains("keep_headings"), "{e}");
+    assert!(e.line_column.is_some(), "{e}");
+}
