@@ -9,9 +9,9 @@
 //! Partial (closing note of issue 4): the retry is attempted but its re-grasp misses (the push
 //! that the detector needs, 85 N for 1 s, also makes the grasp slip, and the object comes to rest
 //! 0.15 m from where the hands lost it). The weight is 0.8 kg on the lifted garbage box, not
-//! 8 kg on the pivoted cupboard: this project's pivot stops on a motion error of its own, and
-//! 8 kg put on the cupboard held at 7° (Table III's tilt) changed the hands' force by under 1 N
-//! (measured: the cupboard leaned back from 9.7° to 8.3° instead, its base creeping; README).
+//! 8 kg on the pivoted cupboard: with 8 kg put on at 40-45 s the cupboard's pivot ran 1-3 more
+//! cycles with a raised target force, then stopped on a motion error, and the re-grasp missed
+//! (README, Known gaps).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
