@@ -2,12 +2,12 @@
 //! front bottom edge, with and without the target-force estimator of eq. (29), and print the
 //! achieved angles (simulator ground truth).
 //!
-//! Asserted: the robot stands in all four runs, the box's tilt completes with and without the
-//! estimator, and with it the box's error is within the paper's 0.28° (the `tilt7` strategy holds
-//! the object with stiff rotation and grip compensation, `hands:` in trees/strategies/tilt7.yaml).
-//! The cupboard's rows are printed, not asserted: measured 6.77° without the estimator, and with
-//! it a grip slip near 3.7° ends the tilt, so the paper's "with estimator, error ≤ 1.75°" is not
-//! met (README, Known gaps).
+//! Asserted: the robot stands and the tilt completes in all four runs, and with the estimator
+//! the error is within the paper's bounds: 1.75° for the cupboard, 0.28° for the box (the
+//! `tilt7` strategy holds the object with stiff rotation and grip compensation, `hands:` in
+//! trees/strategies/tilt7.yaml). Without the estimator the angles are printed, not bounded: the
+//! paper's robot fell 5.29° short on the cupboard; this one does not (measured 6.77°), because
+//! its stiff hold already follows the plan closely (README).
 
 use std::path::PathBuf;
 use std::process::Command;
@@ -34,20 +34,18 @@ fn seven_degree_tilts_with_and_without_the_estimator() {
             assert_eq!(s["fell"], false, "{object}, estimator {estimator}: {s}");
             let achieved = s["object_tilt_deg"].as_f64().unwrap();
             rows.push((object, estimator, s["status"].clone(), achieved));
-            if object == "cardboard_box" {
-                // The box completes its tilt with the estimator and without.
-                assert_eq!(
-                    s["status"], "success",
-                    "{object}, estimator {estimator}: {s}"
+            assert_eq!(
+                s["status"], "success",
+                "{object}, estimator {estimator}: {s}"
+            );
+            if estimator {
+                // Paper Table III, with the estimator: cupboard error 1.75°, box 0.28°.
+                let bound = if object == "cupboard" { 1.75 } else { 0.28 };
+                assert!(
+                    (achieved - 7.0).abs() <= bound,
+                    "{object} tilted to {achieved}° (bound ±{bound}°)"
                 );
             }
-            if object == "cardboard_box" && estimator {
-                // Paper Table III: the box's error with the estimator is at most 0.28°.
-                assert!((achieved - 7.0).abs() <= 0.28, "box tilted to {achieved}°");
-            }
-            // The cupboard's rows are printed, not asserted: with the estimator its tilt ends
-            // on a grip slip at about 3.7° (an open gap of issue 4, README "Known gaps"); the
-            // paper's 1.75° bound is not met.
         }
     }
     println!("Table III (target 7°): object, estimator, status, achieved angle, error");

@@ -223,3 +223,46 @@ fn bad_inputs_are_errors() {
         Err(MotionErrorError::TimeWentBackwards { .. })
     ));
 }
+
+/// The left hand carries almost nothing (1 N, under the 5 N release force) while the right
+/// carries 20 N; the left hand alone is then displaced 0.08 m, the object's plan being to stay.
+/// Returns the debounced contact state and the estimate's position error at the end, m.
+fn low_force_left_hand_moved(holding: Option<[bool; 2]>) -> ([bool; 2], f64) {
+    let h0 = hands_at_start();
+    let mut det =
+        MotionErrorDetector::new(MotionErrorParams::default(), 0.0, &h0, [true, true]).unwrap();
+    let forces = [Vector3::new(-1.0, 0.0, 0.0), Vector3::new(-20.0, 0.0, 0.0)];
+    let mut events = Vec::new();
+    for k in 1..=300 {
+        let t = k as f64 * 0.001;
+        if let Some(h) = holding {
+            det.set_holding(h);
+        }
+        // Still for 0.1 s (the left hand's separation debounces), then the left hand moves.
+        let dx = if t < 0.1 {
+            0.0
+        } else {
+            0.08 * ((t - 0.1) / 0.2).min(1.0)
+        };
+        let hands = [Translation3::new(dx, 0.0, 0.0) * h0[0], h0[1]];
+        det.update(t, &hands, &forces, &Isometry3::identity(), &mut events)
+            .unwrap();
+    }
+    (det.in_contact(), det.last_error().0)
+}
+
+#[test]
+fn a_holding_hand_stays_in_the_estimate_whatever_its_force() {
+    // Holding: both hands are the object's frame, whose midpoint moved 0.04 m off the plan.
+    let (contact, err) = low_force_left_hand_moved(Some([true, true]));
+    assert_eq!(contact, [false, true], "the contact test is by force");
+    assert!((err - 0.04).abs() < 1e-9, "error {err} m");
+    // Not holding (graspless, e.g. a push): the low-force hand has left the object and the
+    // estimate follows the right hand alone, which did not move.
+    let (contact, err) = low_force_left_hand_moved(Some([false, true]));
+    assert_eq!(contact, [false, true]);
+    assert!(err < 1e-9, "error {err} m");
+    // Without being told, nothing is held: as above.
+    let (_, err) = low_force_left_hand_moved(None);
+    assert!(err < 1e-9, "error {err} m");
+}

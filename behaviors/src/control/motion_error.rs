@@ -180,6 +180,9 @@ pub struct MotionErrorDetector {
     estimate: Option<Isometry3<f64>>,
     last_time_s: f64,
     last_error: (f64, f64),
+    /// Hands whose grippers hold the object ([`MotionErrorDetector::set_holding`]): they move
+    /// with it whatever their force, so the estimate uses them.
+    holding: [bool; 2],
 }
 
 fn finite_iso(p: &Isometry3<f64>) -> bool {
@@ -252,7 +255,24 @@ impl MotionErrorDetector {
             estimate: grasp_frame(hand_poses, in_contact).map(|_| Isometry3::identity()),
             last_time_s: time_s,
             last_error: (0.0, 0.0),
+            holding: [false; 2],
         })
+    }
+
+    /// Tells the detector which grippers hold the object now. A holding hand moves with the
+    /// object even when it carries little force (its partner carrying the load), so the object's
+    /// estimate keeps using it; the contact test (force with hysteresis) still decides
+    /// separation events. Without it, a held hand whose force dipped under the release
+    /// threshold dropped out of the estimate: the two-hand frame was swapped for one hand's,
+    /// and on the cupboard tilted to 7° the estimate jumped 0.06 m off the plan (measured).
+    pub fn set_holding(&mut self, holding: [bool; 2]) {
+        self.holding = holding;
+    }
+
+    /// The hands the object's estimate uses: in contact by force, or holding.
+    fn estimate_hands(&self) -> [bool; 2] {
+        let c = self.in_contact();
+        [c[0] || self.holding[0], c[1] || self.holding[1]]
     }
 
     /// Whether each hand is (debounced) in contact, `[left, right]`.
@@ -343,7 +363,7 @@ impl MotionErrorDetector {
             }
         }
 
-        let hands = self.in_contact();
+        let hands = self.estimate_hands();
         if hands != self.base_hands {
             // Re-base so that the estimate is continuous: G_new(t₀') = D̂ ⁻¹ G_new(t).
             self.base = match (self.estimate, grasp_frame(hand_poses, hands)) {

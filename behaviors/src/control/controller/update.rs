@@ -292,6 +292,7 @@ impl Controller {
 
         // Motion-error and separation detection on the measured hands.
         if let Some((det, target)) = &mut self.detector {
+            det.set_holding(self.state.holding);
             let displacement = target.at(t).unwrap_or_else(Isometry3::identity);
             let forces = [
                 self.state.hand_wrench[0].force,
