@@ -41,6 +41,13 @@ trees:
                         - release
                         - reach: {grasp: "{grasp}"}
                         - grasp
+                        - set: {key: "{exec_failure}", value: regrasped}
+                        # fail, so that `retry` runs execute_strategy again from the re-grasp
                         - always_failure
-                  - always_success
+                  # Only a completed re-grasp retries. Any other failure (hand separation,
+                  # refused, a re-grasp that missed) ends the retries: succeed here so `retry`
+                  # stops, and the check below fails the mission with it. (A plain
+                  # always_success here also ended the retries after a good re-grasp.)
+                  - inverter:
+                      child: {check: {key: "{exec_failure}", value: regrasped}}
         - check: {key: "{exec_failure}", value: none}

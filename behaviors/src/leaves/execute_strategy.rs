@@ -59,6 +59,8 @@ pub struct ExecuteStrategy {
     grasp: In<Rc<str>>,
     estimator: In<bool>,
     failure_out: Out<Rc<str>>,
+    cycles_done_in: In<i64>,
+    cycles_done_out: Out<i64>,
     run: Option<Run>,
 }
 
@@ -273,6 +275,12 @@ impl ExecuteStrategy {
                     "why it failed: motion_error, hand_separation or refused; none after success",
                 )
                 .with_default_key("exec_failure"),
+                PortSpec::inout(
+                    "cycles_done",
+                    PortType::Int,
+                    "cycles already done: read at the start (unset: 0) to resume after a re-grasp, written as each cycle ends, 0 again once the strategy completes",
+                )
+                .with_default_key("cycles_done"),
             ],
         }
     }
@@ -283,6 +291,8 @@ impl ExecuteStrategy {
             strategy: p.input("strategy")?,
             grasp: p.input("grasp")?,
             estimator: p.input("estimator")?,
+            cycles_done_in: p.input("cycles_done")?,
+            cycles_done_out: p.output("cycles_done")?,
             failure_out: p.output("failure")?,
             run: None,
         }))
@@ -292,6 +302,8 @@ impl ExecuteStrategy {
         let name = ctx.read(&self.strategy).map_err(|e| e.to_string())?;
         let grasp = ctx.read(&self.grasp).map_err(|e| e.to_string())?;
         let estimator = ctx.read(&self.estimator).map_err(|e| e.to_string())?;
+        // Unset: nothing done yet (the first run of the strategy in this scope).
+        let done_before = ctx.read(&self.cycles_done_in).unwrap_or(0).max(0) as usize;
         let t0 = ctx.now_s() + START_DELAY_S;
         let m = ctx.user();
         let strat = m
@@ -359,10 +371,11 @@ impl ExecuteStrategy {
         }
         let events_seen = c.state().events.len();
         let cycles = strat.motion.cycles;
+        let first_cycle = done_before.min(cycles - 1) + 1;
         m.record.note(
             t0,
             format!(
-                "execute_strategy: {name} with grasp `{grasp}`, {cycles} cycle(s) of {:.2} s, each planned from the believed pose, estimator {} along {:?}",
+                "execute_strategy: {name} with grasp `{grasp}`, cycle(s) {first_cycle}-{cycles} of {:.2} s, each planned from the believed pose, estimator {} along {:?}",
                 plan.end_time_s() - t0,
                 if estimator { "on" } else { "off" },
                 [dir.x, dir.y, dir.z]
@@ -380,7 +393,7 @@ impl ExecuteStrategy {
             name: name.to_string(),
             motion: strat.motion.clone(),
             heading0_rad,
-            cycle: 1,
+            cycle: first_cycle,
             cycles,
         });
         Ok(())
@@ -389,8 +402,9 @@ impl ExecuteStrategy {
     fn stop(ctx: &mut TickCtx<'_, MissionContext>) {
         let c = &mut ctx.user().controller;
         c.stop_watching();
-        // The hold reference is the command as it is, grip compensation included: no jump.
-        c.hold();
+        // Held at the reference: the impedance stays on (the next leaf, a release, unloads
+        // under it), so its offset must not be added twice.
+        c.hold_reference();
         for s in Side::BOTH {
             let _ = c.set_estimator(s, None);
             c.set_grip_compensation(s, None);
@@ -446,7 +460,7 @@ impl ExecuteStrategy {
             run.settling = Some((now, kind, text));
             let c = &mut ctx.user().controller;
             c.stop_watching();
-            c.hold();
+            c.hold_reference();
             for s in Side::BOTH {
                 let _ = c.set_estimator(s, None);
             }
@@ -539,11 +553,14 @@ impl ExecuteStrategy {
                                 run.cycle + 1
                             ),
                         );
+                        let done = run.cycle as i64;
                         run.end_s = plan.end_time_s();
                         run.plan = plan;
                         run.corr = corr;
                         run.cycle += 1;
+
                         run.events_seen = m.controller.state().events.len();
+                        let _ = ctx.write(&self.cycles_done_out, done);
                         return Status::Running;
                     }
                     Err(e) if e.out_of_reach && run.motion.until_out_of_reach => {
@@ -570,6 +587,7 @@ impl ExecuteStrategy {
             Self::stop(ctx);
             self.run = None;
             let _ = ctx.write(&self.failure_out, Rc::from("none"));
+            let _ = ctx.write(&self.cycles_done_out, 0);
             return Status::Success;
         }
         Status::Running

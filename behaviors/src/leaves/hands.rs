@@ -143,6 +143,15 @@ pub struct Grip {
     held_since_s: Option<f64>,
     /// Release only: the hands' target forces are still ramping down.
     unloading: bool,
+    /// Release only: the held hands' midpoint when the release began, world frame, m.
+    release_mid_m: Option<nalgebra::Vector3<f64>>,
+}
+
+/// The midpoint of the two hands' measured grasp frames if both grippers hold, world frame, m.
+fn held_midpoint(c: &crate::control::controller::Controller) -> Option<nalgebra::Vector3<f64>> {
+    let st = c.state();
+    (st.holding[0] && st.holding[1])
+        .then(|| 0.5 * (st.hand_pose[0].translation.vector + st.hand_pose[1].translation.vector))
 }
 
 impl Grip {
@@ -167,6 +176,7 @@ impl Grip {
             start_s: 0.0,
             held_since_s: None,
             unloading: false,
+            release_mid_m: None,
         })
     }
 }
@@ -182,6 +192,7 @@ impl Leaf<MissionContext> for Grip {
         };
         let c = &mut ctx.user().controller;
         self.unloading = !self.close;
+        self.release_mid_m = if self.close { None } else { held_midpoint(c) };
         for s in Side::BOTH {
             if self.close {
                 c.grip(s, req);
@@ -208,6 +219,26 @@ impl Leaf<MissionContext> for Grip {
             }
             self.unloading = false;
             self.start_s = now;
+            // While the forces ramped down the object moved with the held hands (a low-friction
+            // carton slid 4 cm, measured): carry the belief along by the hands' horizontal
+            // travel, so a re-grasp reaches for where it is now.
+            if let (Some(m0), Some(m1)) = (self.release_mid_m, held_midpoint(c)) {
+                let mut d = m1 - m0;
+                d.z = 0.0;
+                let m = ctx.user();
+                let pose = nalgebra::Translation3::from(d) * *m.object.pose();
+                m.set_object_pose(pose);
+                if d.norm() > 1e-3 {
+                    m.record.note(
+                        now,
+                        format!(
+                            "release: the object moved {:+.3} m, {:+.3} m with the hands while they unloaded",
+                            d.x, d.y
+                        ),
+                    );
+                }
+            }
+            let c = &mut ctx.user().controller;
             for s in Side::BOTH {
                 let _ = c.set_impedance(s, false);
                 c.grip(s, GripRequest::Release);
