@@ -8,7 +8,7 @@
 //! * pivot: moved at least 0.10 m (horizontal distance of the footprint's centre).
 //!
 //! The speaker cabinet's pivot falls short of 0.10 m: its arms run out of reach after
-//! two cycles, at 0.034 m (README, Known gaps). Its distance test is `#[ignore]`d with that reason
+//! two cycles, at 0.033 m (README, Known gaps). Its distance test is `#[ignore]`d with that reason
 //! (`cargo test --test carry_sim -- --ignored` runs it); its strategy, status and no-fall are
 //! asserted with the others.
 
@@ -134,7 +134,7 @@ fn speaker_cabinet_is_pivoted_without_falling() {
 }
 
 #[test]
-#[ignore = "known gap (README): the arms run out of reach after 2 cycles, at 0.034 m"]
+#[ignore = "known gap (README): the arms run out of reach after 2 cycles, at 0.033 m"]
 fn speaker_cabinet_is_pivoted_at_least_0_10_m() {
     pivoted_at_least_0_10_m("speaker_cabinet");
 }
