@@ -22,6 +22,7 @@ pub mod hands;
 pub mod key_motion_spo;
 pub mod leaving_floor_spo;
 pub mod record;
+pub mod strategy_cycle;
 pub mod tilt_slide_spo;
 
 pub use context::{MissionConfig, MissionContext, ThresholdError};

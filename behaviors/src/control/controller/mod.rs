@@ -342,50 +342,6 @@ impl Controller {
         Ok(())
     }
 
-    /// A hand's reference pose now (world frame): the trajectory or hold it follows, before the
-    /// impedance offset of eq. (27) and the grip compensation are added to make the command.
-    /// `None` for a free hand.
-    pub fn hand_reference(&self, side: Side) -> Option<Isometry3<f64>> {
-        self.hands[side.index()].at(self.state.time_s)
-    }
-
-    /// Holds every hand where it is now while its impedance stays on: the hold is the hand's
-    /// reference now (with the grip compensation's turn), so the impedance offset of eq. (27)
-    /// stays on top of it and the command does not move. [`Controller::hold`] holds the command
-    /// itself, which is right when the impedance is rebuilt or switched off next (its offset
-    /// restarts from zero), but adds the offset twice while it stays on: after a motion error
-    /// under 43 N against a 24 N target at 400 N/m, a 4.8 cm jump, and both grasps slipped
-    /// (Fig. 16's push, measured).
-    pub fn hold_reference(&mut self) {
-        let t = self.state.time_s;
-        for s in Side::BOTH {
-            let i = s.index();
-            if matches!(self.hands[i], PoseReference::Free) {
-                continue;
-            }
-            let command = self.state.hand_command[i];
-            let pose = match (self.hands[i].at(t), &self.impedance[i]) {
-                (Some(reference), Some(imp)) => {
-                    let with_offset = imp.apply_offset(&reference);
-                    let turn = command.rotation * with_offset.rotation.inverse();
-                    Isometry3::from_parts(reference.translation, turn * reference.rotation)
-                }
-                _ => command,
-            };
-            self.hands[i] = PoseReference::Hold(pose);
-        }
-    }
-
-    /// Holds every hand where it is commanded now (see [`Controller::hold_reference`] for a
-    /// hold under an impedance that stays on).
-    pub fn hold(&mut self) {
-        for s in Side::BOTH {
-            if !matches!(self.hands[s.index()], PoseReference::Free) {
-                self.hands[s.index()] = PoseReference::Hold(self.state.hand_command[s.index()]);
-            }
-        }
-    }
-
     /// Lets a hand go free (no IK target; it rides along with the body).
     pub fn free_hand(&mut self, side: Side) {
         self.hands[side.index()] = PoseReference::Free;
@@ -631,4 +587,5 @@ impl Controller {
 }
 
 mod error;
+mod holds;
 mod update;
