@@ -12,30 +12,13 @@
 //! (`cargo test --test carry_sim -- --ignored` runs it); its strategy, status and no-fall are
 //! asserted with the others.
 
-use std::path::PathBuf;
-use std::process::Command;
+mod common;
 
 use serde_json::Value;
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
 /// One carry run's JSON summary.
 fn carry(object: &str) -> Value {
-    let o = Command::new(env!("CARGO_BIN_EXE_bt-run"))
-        .args(["trees/carry.yaml", "--object", object, "--json"])
-        .current_dir(root())
-        .output()
-        .expect("bt-run starts");
-    let out = String::from_utf8_lossy(&o.stdout);
-    let last = out.lines().last().unwrap_or("");
-    serde_json::from_str(last).unwrap_or_else(|e| {
-        panic!(
-            "{object}: summary `{last}`: {e}; stderr: {}",
-            String::from_utf8_lossy(&o.stderr)
-        )
-    })
+    common::bt_run_summary(["trees/carry.yaml", "--object", object, "--json"])
 }
 
 /// Runs the carry and checks what every run must: the strategy, success, no fall. Returns the

@@ -12,16 +12,14 @@
 //! The probes grasp where lifting would (trees/lib/probe.yaml): the candidate nearest the
 //! shape's centre, the lowest one for every object used here.
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
+mod common;
 
+use std::path::{Path, PathBuf};
+
+use common::root;
 use haul::sim_robot::SimRobot;
 use haul_sim::{ObjectSource, World, WorldConfig};
 use serde_json::Value;
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
 
 fn catalog_text(object: &str) -> String {
     let p = root().join("objects").join(format!("{object}.yaml"));
@@ -78,22 +76,12 @@ fn robot_view(source: ObjectSource) -> String {
 }
 
 fn decide(path: &Path) -> Value {
-    let o = Command::new(env!("CARGO_BIN_EXE_bt-run"))
-        .arg("trees/decide.yaml")
-        .arg("--object")
-        .arg(path)
-        .arg("--json")
-        .current_dir(root())
-        .output()
-        .expect("bt-run starts");
-    let out = String::from_utf8_lossy(&o.stdout);
-    let last = out.lines().last().unwrap_or("");
-    serde_json::from_str(last).unwrap_or_else(|e| {
-        panic!(
-            "summary `{last}` is not JSON ({e}); stderr: {}",
-            String::from_utf8_lossy(&o.stderr)
-        )
-    })
+    common::bt_run_summary([
+        "trees/decide.yaml".as_ref(),
+        "--object".as_ref(),
+        path.as_os_str(),
+        "--json".as_ref(),
+    ])
 }
 
 /// Runs one case: the kinematic block and the robot's object model are those of `object`, the

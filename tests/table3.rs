@@ -9,18 +9,10 @@
 //! paper's robot fell 5.29° short on the cupboard; this one does not (measured 6.77°), because
 //! its stiff hold already follows the plan closely (README).
 
-use std::path::PathBuf;
-use std::process::Command;
+mod common;
 
 fn tilt(tree: &str, object: &str) -> serde_json::Value {
-    let o = Command::new(env!("CARGO_BIN_EXE_bt-run"))
-        .args([tree, "--object", object, "--json", "--max-time", "30"])
-        .current_dir(PathBuf::from(env!("CARGO_MANIFEST_DIR")))
-        .output()
-        .expect("bt-run starts");
-    let out = String::from_utf8_lossy(&o.stdout);
-    let last = out.lines().last().unwrap_or("");
-    serde_json::from_str(last).unwrap_or_else(|e| panic!("summary `{last}`: {e}"))
+    common::bt_run_summary([tree, "--object", object, "--json", "--max-time", "30"])
 }
 
 #[test]
