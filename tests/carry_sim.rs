@@ -8,7 +8,7 @@
 //! * pivot: moved at least 0.10 m (horizontal distance of the footprint's centre).
 //!
 //! The speaker cabinet's pivot falls short of 0.10 m: its arms run out of reach after
-//! two cycles, at 0.033 m (README, Known gaps). Its distance test is `#[ignore]`d with that reason
+//! two cycles, at 0.033 m (README, Known gaps). Its distance test is ignored with that reason
 //! (`cargo test --test carry_sim -- --ignored` runs it); its strategy, status and no-fall are
 //! asserted with the others.
 
