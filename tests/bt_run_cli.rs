@@ -1,20 +1,11 @@
 //! `bt-run` end to end: exit codes, the summary line, the trace file, --max-time, --list-nodes,
 //! --dot, and the malformed-tree corpus (every file: exit 2, located message, no panic).
 
+mod common;
+
+use common::{bt_run, root};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn bt_run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_bt-run"))
-        .args(args)
-        .current_dir(root())
-        .output()
-        .expect("bt-run starts")
-}
+use std::process::Output;
 
 fn last_line(o: &Output) -> String {
     String::from_utf8_lossy(&o.stdout)
@@ -144,7 +135,7 @@ fn help_teaches_examples_and_exit_codes() {
 
 #[test]
 fn bad_options_and_missing_files_exit_2() {
-    assert_eq!(bt_run(&[]).status.code(), Some(2));
+    assert_eq!(bt_run::<&str>(&[]).status.code(), Some(2));
     assert_eq!(
         bt_run(&["trees/examples/hello.yaml", "--max-time", "nan"])
             .status

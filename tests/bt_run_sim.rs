@@ -1,21 +1,8 @@
 //! `bt-run --object`: robot trees run against the simulator, and bad objects are input errors.
 
-use std::path::PathBuf;
-use std::process::{Command, Output};
+mod common;
 
-fn bt_run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_bt-run"))
-        .args(args)
-        .current_dir(PathBuf::from(env!("CARGO_MANIFEST_DIR")))
-        .output()
-        .expect("bt-run starts")
-}
-
-fn summary(o: &Output) -> serde_json::Value {
-    let out = String::from_utf8_lossy(&o.stdout);
-    let last = out.lines().last().unwrap_or("");
-    serde_json::from_str(last).unwrap_or_else(|e| panic!("summary `{last}` is not JSON: {e}"))
-}
+use common::{bt_run, summary};
 
 #[test]
 fn a_robot_tree_without_an_object_is_bad_input_naming_the_leaves() {

@@ -18,7 +18,7 @@ use serde_json::Value;
 
 /// One carry run's JSON summary.
 fn carry(object: &str) -> Value {
-    common::bt_run_summary(["trees/carry.yaml", "--object", object, "--json"])
+    common::bt_run_summary(&["trees/carry.yaml", "--object", object, "--json"])
 }
 
 /// Runs the carry and checks what every run must: the strategy, success, no fall. Returns the

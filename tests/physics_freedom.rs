@@ -76,7 +76,7 @@ fn robot_view(source: ObjectSource) -> String {
 }
 
 fn decide(path: &Path) -> Value {
-    common::bt_run_summary([
+    common::bt_run_summary(&[
         "trees/decide.yaml".as_ref(),
         "--object".as_ref(),
         path.as_os_str(),

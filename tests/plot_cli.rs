@@ -1,8 +1,10 @@
 //! `--plot DIR`: the paper's Figs. 10, 11 and 15 as PNG, from a synthetic mission record (what
 //! each figure shows, files never replaced, absent data skipped) and from `bt-run` itself.
 
+mod common;
+
+use common::bt_run;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 use haul::World;
 use haul::plot::panel::{EVENT, THRESHOLD};
@@ -11,10 +13,6 @@ use haul::plot::{mission_figures, write_mission_plots};
 use haul_behaviors::leaves::{MissionRecord, SignalSample, VerdictRecord};
 use image::RgbImage;
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
 /// A fresh (absent) path under the test target's scratch space.
 fn scratch(name: &str) -> PathBuf {
     let p = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
@@ -22,14 +20,6 @@ fn scratch(name: &str) -> PathBuf {
     let _ = std::fs::remove_dir_all(&p);
     let _ = std::fs::remove_file(&p);
     p
-}
-
-fn bt_run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_bt-run"))
-        .args(args)
-        .current_dir(root())
-        .output()
-        .expect("bt-run starts")
 }
 
 // The synthetic mission: samples every 10 ms over 0-8 s.

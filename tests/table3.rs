@@ -12,7 +12,7 @@
 mod common;
 
 fn tilt(tree: &str, object: &str) -> serde_json::Value {
-    common::bt_run_summary([tree, "--object", object, "--json", "--max-time", "30"])
+    common::bt_run_summary(&[tree, "--object", object, "--json", "--max-time", "30"])
 }
 
 #[test]

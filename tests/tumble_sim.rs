@@ -7,12 +7,14 @@
 //! The first test checks the plan (a small tip, within reach, past the balance angle); the
 //! second runs the tree through `bt-run` and checks the sim's ground truth before the release
 //! and at the end.
+mod common;
+
+use common::{bt_run, summary};
 
 use haul_behaviors::object_model::ObjectModel;
 use haul_behaviors::strategy::{HandConvention, MotionPlan, StrategySet, hand_poses, select_grasp};
 use nalgebra::Vector3;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 fn root() -> &'static Path {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -80,20 +82,6 @@ fn the_tumble_strategy_tips_the_panel_past_its_balance_angle_within_arms_reach()
         tip.to_degrees(),
         grasp.name
     );
-}
-
-fn bt_run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_bt-run"))
-        .args(args)
-        .current_dir(root())
-        .output()
-        .expect("bt-run starts")
-}
-
-fn summary(o: &Output) -> serde_json::Value {
-    let out = String::from_utf8_lossy(&o.stdout);
-    let last = out.lines().last().unwrap_or("");
-    serde_json::from_str(last).unwrap_or_else(|e| panic!("summary `{last}` is not JSON: {e}"))
 }
 
 /// Sim time at which `node` went to success, from a `--trace` file.
