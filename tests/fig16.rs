@@ -3,15 +3,10 @@
 //! (13)-(14) A scripted push on the object during execution (the object file's
 //! `physical.disturbances`, which only the simulator reads) is detected as a motion error, and
 //! `trees/carry.yaml` retries: it releases, re-grasps where it now believes the object is, and
-//! resumes. (15)-(16) a weight put on the object mid-execution: the target-force estimator of
-//! eq. (29) raises the hands' target force and the motion completes.
-//!
-//! Partial (closing note of issue 4): the retry is attempted but its re-grasp misses (the push
-//! that the detector needs, 85 N for 1 s, also makes the grasp slip, and the object comes to rest
-//! 0.15 m from where the hands lost it). The weight is 0.8 kg on the lifted garbage box, not
-//! 8 kg on the pivoted cupboard: with 8 kg put on at 40-45 s the cupboard's pivot ran 1-3 more
-//! cycles with a raised target force, then stopped on a motion error, and the re-grasp missed
-//! (README, Known gaps).
+//! resumes at the next cycle, which completes the push. (15)-(16) 8 kg put on the cupboard
+//! mid-pivot: the target-force estimator of eq. (29) raises the hands' target force by the
+//! statics' ratio and the pivot completes. A lighter case, 0.8 kg on the lifted garbage box,
+//! checks the same on a lift.
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -94,16 +89,28 @@ fn a_scripted_push_is_detected_as_a_motion_error_and_the_tree_retries() {
             && l["t"].as_f64().is_some_and(|t| t > error_t)
     });
     assert!(regrasp, "no re-grasp after the motion error at {error_t} s");
-    println!(
-        "motion error reported at {error_t:.2} s; after the retry: status {}, notes {}",
-        summary["status"], summary["notes"]
+    // The re-grasp caught, and the push resumed at its second cycle and completed.
+    let notes = summary["notes"].to_string();
+    assert!(
+        notes.contains("push with grasp `low`, cycle(s) 2-3"),
+        "no resumption at cycle 2: {notes}"
     );
+    assert_eq!(summary["status"], "success", "{summary}");
+    // Three 0.07 m cycles planned; the person held the object back during the second, and the
+    // resumed cycles were planned from where it then was, so at least the issue's 0.15 m.
+    let dx = summary["object_displacement_m"][0].as_f64().unwrap();
+    assert!(dx >= 0.15, "pushed {dx} m in all");
+    println!("motion error reported at {error_t:.2} s; pushed {dx:.3} m in all");
 }
 
+/// What [`run_recording`] returns: the final status, the recorded samples' target force along
+/// the estimator's direction summed over both hands as (time s, N), and the object's
+/// displacement, m (ground truth).
+type Recording = (Status, Vec<(f64, f64)>, [f64; 3]);
+
 /// Runs `tree` against `object` through the library (to read the controller's record), until
-/// the root finishes or `max_s`; returns the final status and the recorded samples' target force
-/// along the estimator's direction, summed over both hands, as (time s, N).
-fn run_recording(tree: &Path, object: &Path, max_s: f64) -> (Status, Vec<(f64, f64)>) {
+/// the root finishes or `max_s`.
+fn run_recording(tree: &Path, object: &Path, max_s: f64) -> Recording {
     let hook = SimHook::new(root());
     let mut registry = Registry::new();
     hook.register(&mut registry).unwrap();
@@ -128,7 +135,10 @@ fn run_recording(tree: &Path, object: &Path, max_s: f64) -> (Status, Vec<(f64, f
             (s.time_s, f(0) + f(1))
         })
         .collect();
-    (status, samples)
+    let report = world.report();
+    let d = &report["object_displacement_m"];
+    let dx = |i: usize| d[i].as_f64().unwrap_or(f64::NAN);
+    (status, samples, [dx(0), dx(1), dx(2)])
 }
 
 fn mean_between(samples: &[(f64, f64)], a: f64, b: f64) -> f64 {
@@ -156,7 +166,7 @@ fn a_weight_added_mid_carry_raises_the_target_force() {
         "mass",
         "    - add_mass: { at_s: 10.5, mass_kg: 0.8, point_m: [0.0, 0.0, 0.375] }\n",
     );
-    let (status, samples) = run_recording(&root().join("trees/carry.yaml"), &object, 40.0);
+    let (status, samples, _) = run_recording(&root().join("trees/carry.yaml"), &object, 40.0);
     assert_eq!(
         status,
         Status::Success,
@@ -169,5 +179,40 @@ fn a_weight_added_mid_carry_raises_the_target_force() {
         after - before >= 0.5 * 7.85,
         "target force rose by {:.1} N",
         after - before
+    );
+}
+
+#[test]
+fn eight_kg_added_to_the_cupboard_mid_pivot_raises_the_target_force_and_the_pivot_completes() {
+    // trees/carry.yaml pivots the 20.2 kg cupboard in 7.2 s cycles from 31 s; 8 kg appear at
+    // 45.0 s, as the second cycle sets it down, on its centre line 0.9 m up: next to its own CoM
+    // (0.908 m), so the CoM stays put and statics scale every hand force by the total mass,
+    // 28.2 / 20.2 = 1.40. The same run without the weight is the control: its target force is
+    // flat from the second cycle on (33.0-34.8 N, measured), so the ratio over cycles 4-5 is the
+    // weight's doing. Measured 1.36; asserted within 0.1 of the statics (the estimator follows
+    // the measured force, which the pivot's own accelerations and slips move by a few per cent).
+    let object = disturbed(
+        "cupboard",
+        "mass8",
+        "    - add_mass: { at_s: 45.0, mass_kg: 8.0, point_m: [0.0, 0.0, 0.9] }\n",
+    );
+    let tree = root().join("trees/carry.yaml");
+    let (_, plain, _) = run_recording(&tree, &root().join("objects/cupboard.yaml"), 120.0);
+    let (status, loaded, d) = run_recording(&tree, &object, 120.0);
+    assert_eq!(
+        status,
+        Status::Success,
+        "the pivot completes with 8 kg added"
+    );
+    assert!(d[0] >= 0.10, "pivoted {:.3} m", d[0]);
+    let before = mean_between(&loaded, 38.0, 45.0);
+    let ratio = mean_between(&loaded, 52.0, 66.0) / mean_between(&plain, 52.0, 66.0);
+    println!(
+        "target force (both hands): {before:.1} N in cycle 2, then {ratio:.2} times the unloaded run's; pivoted {:.3} m",
+        d[0]
+    );
+    assert!(
+        (ratio - 28.2 / 20.2).abs() <= 0.1,
+        "target force ratio {ratio:.2}, statics 1.40"
     );
 }

@@ -15,7 +15,7 @@ use crate::leaves::tilt_slide_spo::TiltSlideSpo;
 /// `strings_equal`.
 pub fn register_robot_leaves(reg: &mut Registry<MissionContext>) -> Result<(), RegistryError> {
     reg.register(Reach::spec(), Reach::make)?;
-    reg.register(Grip::spec(true), |_| Ok(Grip::make(true)))?;
+    reg.register(Grip::spec(true), Grip::make_grasp)?;
     reg.register(Grip::spec(false), |_| Ok(Grip::make(false)))?;
     reg.register(LeavingFloorSpo::spec(), LeavingFloorSpo::make)?;
     reg.register(TiltSlideSpo::spec(), TiltSlideSpo::make)?;

@@ -255,7 +255,7 @@ fn low_force_left_hand_moved(holding: Option<[bool; 2]>) -> ([bool; 2], f64) {
 fn a_holding_hand_stays_in_the_estimate_whatever_its_force() {
     // Holding: both hands are the object's frame, whose midpoint moved 0.04 m off the plan.
     let (contact, err) = low_force_left_hand_moved(Some([true, true]));
-    assert_eq!(contact, [false, true], "the contact test is by force");
+    assert_eq!(contact, [true, true], "a holding hand has not separated");
     assert!((err - 0.04).abs() < 1e-9, "error {err} m");
     // Not holding (graspless, e.g. a push): the low-force hand has left the object and the
     // estimate follows the right hand alone, which did not move.
@@ -265,4 +265,31 @@ fn a_holding_hand_stays_in_the_estimate_whatever_its_force() {
     // Without being told, nothing is held: as above.
     let (_, err) = low_force_left_hand_moved(None);
     assert!(err < 1e-9, "error {err} m");
+}
+
+#[test]
+fn a_holding_hand_separates_only_when_its_grip_lets_go() {
+    // Both grippers hold; the left hand's force drops to 1 N at 0.1 s (its partner carries the
+    // load), and its grip slips open at 0.2 s. Separated only after the slip, debounced 0.05 s.
+    let h0 = hands_at_start();
+    let mut det =
+        MotionErrorDetector::new(MotionErrorParams::default(), 0.0, &h0, [true, true]).unwrap();
+    let mut events = Vec::new();
+    for k in 1..=300 {
+        let t = k as f64 * 0.001;
+        det.set_holding([t < 0.2, true]);
+        let left = if t < 0.1 { -20.0 } else { -1.0 };
+        let forces = [Vector3::new(left, 0.0, 0.0), Vector3::new(-20.0, 0.0, 0.0)];
+        det.update(t, &h0, &forces, &Isometry3::identity(), &mut events)
+            .unwrap();
+    }
+    let sep: Vec<f64> = events
+        .iter()
+        .filter_map(|e| match e {
+            MotionEvent::HandSeparated { time_s, side, .. } if *side == Side::Left => Some(*time_s),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(sep.len(), 1, "{events:?}");
+    assert!((sep[0] - 0.25).abs() < 0.002, "separated at {} s", sep[0]);
 }

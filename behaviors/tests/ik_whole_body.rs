@@ -1,7 +1,8 @@
 //! Whole-body IK on the project's HRP-2: reachable hand targets are reached within 1 mm and
 //! 0.01 rad (the numbers) with the feet fixed and the CoM held over the support
 //! polygon, inside the joint limits; an out-of-reach target is reported; one step respects the
-//! velocity limits.
+//! velocity limits; a target beyond upright reach is met by leaning the chest; the waist stays
+//! upright and facing the feet where the hands do not need it otherwise.
 
 use std::sync::Arc;
 
@@ -267,4 +268,106 @@ fn bad_targets_are_errors() {
         WholeBodyIk::new(hrp2(), cfg),
         Err(IkError::Model(_))
     ));
+}
+
+/// The IK started at half-sitting with `config`.
+fn standing_with(config: IkConfig) -> WholeBodyIk {
+    let (m, ik0, _) = standing();
+    let (base, q) = ik0.theta_all();
+    let mut ik = WholeBodyIk::new(m, config).unwrap();
+    ik.reset(&base, q).unwrap();
+    ik
+}
+
+#[test]
+fn a_hand_beyond_upright_reach_is_reached_by_leaning_the_chest() {
+    // Both hands 0.65 m ahead at 1.0 m: with the chest held upright (weight 1, no lean allowed,
+    // the solver before) they stay 1.5 cm short; the default lets the chest lean up to
+    // 0.25 rad, and the targets are met within 1 mm, the feet and the CoM held.
+    let (m, _, feet) = standing();
+    let t = IkTargets {
+        hands: hands_at(0.65, HALF_WIDTH_M, 1.0),
+        feet,
+        com_xy_m: Vector2::from(COM_XY),
+    };
+    let mut ik = standing_with(IkConfig::hrp2());
+    let report = ik
+        .solve_to_convergence(&t, 0.01, 3000)
+        .expect("reachable leaning");
+    check_solution(&m, &ik, &t);
+    assert!(
+        report.chest_tilt_rad > 0.05 && report.chest_tilt_rad <= 0.25,
+        "chest tilt {} rad",
+        report.chest_tilt_rad
+    );
+    let upright = IkConfig {
+        chest_weight: 1.0,
+        max_chest_tilt_rad: 0.0,
+        ..IkConfig::hrp2()
+    };
+    match standing_with(upright).solve_to_convergence(&t, 0.01, 3000) {
+        Err(IkError::Unreachable { report }) => {
+            let (lin, _) = report.hands[0].unwrap();
+            assert!(lin > 0.01, "upright residual {lin} m");
+        }
+        other => panic!("upright, expected Unreachable, got {other:?}"),
+    }
+}
+
+#[test]
+fn the_waist_stays_upright_and_facing_the_feet_where_the_hands_do_not_need_it() {
+    // The hands go 0.12 m to the left and 0.45 m ahead, then back to the middle, 3 s each at
+    // the 1 ms control period. The waist's posture rows keep it upright and facing the feet
+    // throughout (within 0.025 rad on the side, 0.01 rad back in the middle). Without them
+    // (weight 0) the same motion is met by turning the waist 0.49 rad, and back in the middle
+    // it stays pitched by 0.32 rad: a drift in the hands' null space, which the controller
+    // met during pivots (0.5 rad of waist yaw, measured).
+    let (_, _, feet) = standing();
+    let hands = |dy: f64, x: f64| {
+        let mut h = hands_at(x, HALF_WIDTH_M, 0.9);
+        for t in h.iter_mut().flatten() {
+            t.pose.translation.y += dy;
+        }
+        h
+    };
+    let side = IkTargets {
+        hands: hands(0.12, 0.45),
+        feet,
+        com_xy_m: Vector2::from(COM_XY),
+    };
+    let middle = IkTargets {
+        hands: hands(0.0, 0.35),
+        ..side
+    };
+    let run = |weight: f64| {
+        let mut ik = standing_with(IkConfig {
+            posture_weight: weight,
+            ..IkConfig::hrp2()
+        });
+        for _ in 0..3000 {
+            ik.step(&side, 0.001).unwrap();
+        }
+        let on_side = ik.theta_all().0.rotation.euler_angles();
+        let mut report = None;
+        for _ in 0..3000 {
+            report = Some(ik.step(&middle, 0.001).unwrap());
+        }
+        let back = ik.theta_all().0.rotation.euler_angles();
+        (on_side, back, report.unwrap())
+    };
+    let max = |(r, p, y): (f64, f64, f64)| r.abs().max(p.abs()).max(y.abs());
+    let (on_side, back, report) = run(IkConfig::hrp2().posture_weight);
+    assert!(max(on_side) < 0.025, "waist rpy on the side {on_side:?}");
+    assert!(max(back) < 0.01, "waist rpy back in the middle {back:?}");
+    assert!(
+        report
+            .hands
+            .iter()
+            .flatten()
+            .all(|h| h.0 < 1e-3 && h.1 < 1e-2),
+        "{report:?}"
+    );
+    let (on_side, back, _) = run(0.0);
+    println!("without the posture rows: waist rpy {on_side:?} on the side, {back:?} back");
+    assert!(max(on_side) > 0.2 && max(back) > 0.2, "no drift to show");
 }

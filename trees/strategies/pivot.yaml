@@ -11,9 +11,13 @@
 # back, does the mirror image about the right corner, and sets the object down. Held on one
 # corner, the hands carry the gravity moment about it: m g times the CoM's horizontal distance
 # from the corner over the grasp height, about 35 N forward and 35 N sideways for the cupboard.
-# The hands' impedance is stiffened to 2000 N/m for that (`hands:` below): at the default
-# 400 N/m the sideways force took the 3 cm roll back out of the motion and the corner rose 2 mm
-# instead of 10.
+# Lifting one side onto the other corner, the lifting hand also carries a vertical force that
+# the target force of eq. (29) (one direction for the whole strategy) does not plan. The
+# hands' impedance is stiffened to 6000 N/m for both (`hands:` below): at the default 400 N/m
+# the sideways force took the 3 cm roll back out of the motion (the corner rose 2 mm instead
+# of 10); at 2000 N/m the left hand's 10 N of unplanned load still took 5 mm of the 10.6 mm
+# roll onto the right corner, and that corner was dragged instead of pivoted (measured on the
+# cupboard: 0.074 m after six cycles, against 0.151 m at 6000 N/m).
 #
 # Per corner turn of gamma the footprint centre advances by about (width / 2) gamma, so a cycle
 # of two turns advances width x gamma: 0.020 m for the PC case and the speaker cabinet (0.25 m
@@ -53,5 +57,5 @@ motion:
     - rotate: { about: right_front_corner, axis: [1, 0, 0], angle_rad: -0.03, duration_s: 0.8 }
     # set it down on its base
     - rotate: { about: front_bottom_edge, angle_rad: -0.05, duration_s: 0.8 }
-# Stiff hands for the sideways holding force of the roll onto one corner (see the top).
-hands: { translation_stiffness_n_m: 2000.0 }
+# Stiff hands for the forces of the roll onto one corner (see the top).
+hands: { translation_stiffness_n_m: 6000.0 }

@@ -23,7 +23,8 @@
 //! `release_force_n` for `separation_debounce_s` is declared separated; a separated hand whose
 //! `|f|` stays above `contact_force_n` for the same time is declared back in contact. The check is
 //! meaningful while the strategy commands a force larger than `contact_force_n` (a hand resting
-//! on an object with zero target force reads zero as well).
+//! on an object with zero target force reads zero as well). A hand whose gripper holds
+//! ([`MotionErrorDetector::set_holding`]) is in contact whatever its force.
 
 use std::fmt;
 
@@ -261,10 +262,12 @@ impl MotionErrorDetector {
 
     /// Tells the detector which grippers hold the object now. A holding hand moves with the
     /// object even when it carries little force (its partner carrying the load), so the object's
-    /// estimate keeps using it; the contact test (force with hysteresis) still decides
-    /// separation events. Without it, a held hand whose force dipped under the release
-    /// threshold dropped out of the estimate: the two-hand frame was swapped for one hand's,
-    /// and on the cupboard tilted to 7° the estimate jumped 0.06 m off the plan (measured).
+    /// estimate keeps using it, and it is in contact: only a hand whose gripper does not hold
+    /// (a graspless push, or a grip that slipped open) is tested by force for separation.
+    /// Without it, a held hand whose force dipped under the release threshold dropped out of
+    /// the estimate: the two-hand frame was swapped for one hand's, and on the cupboard tilted
+    /// to 7° the estimate jumped 0.06 m off the plan (measured); and a held hand carrying 3.6 N
+    /// mid-pivot was reported separated (the bookshelf, measured).
     pub fn set_holding(&mut self, holding: [bool; 2]) {
         self.holding = holding;
     }
@@ -340,12 +343,15 @@ impl MotionErrorDetector {
             let i = side.index();
             let force_n = wrist_force_n[i].norm();
             let c = &mut self.contact[i];
-            // Hysteresis: the raw condition depends on the debounced state.
-            let raw = if c.state {
-                force_n >= p.release_force_n
-            } else {
-                force_n > p.contact_force_n
-            };
+            // Hysteresis: the raw condition depends on the debounced state. A hand whose gripper
+            // holds is in contact whatever its force: it cannot have left the object (a slip
+            // opens the grip, and the force test then decides).
+            let raw = self.holding[i]
+                || if c.state {
+                    force_n >= p.release_force_n
+                } else {
+                    force_n > p.contact_force_n
+                };
             if c.feed(raw, time_s, p.separation_debounce_s) {
                 events.push(if c.state {
                     MotionEvent::HandContact {

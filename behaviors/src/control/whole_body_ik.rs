@@ -12,7 +12,10 @@
 //! * level 1 (balance and contacts, exact): both feet 6-D and the CoM horizontal position,
 //!   `J1 dx = e1` solved by damped least squares, `dx1 = J1^T (J1 J1^T + l1^2 I)^-1 e1`;
 //! * level 2 (manipulation, weighted, in the null space of level 1): the hands 6-D (each
-//!   optional, with weights) and the chest upright (its z axis on world z, 2 rows),
+//!   optional, with weights), the chest upright (its z axis on world z, 2 rows, weight 0.03:
+//!   it leans where a hand needs it, up to [`IkConfig::max_chest_tilt_rad`]) and the posture
+//!   (the waist upright, the waist and the chest facing where the feet face, 4 rows, weight
+//!   0.01: without them the waist drifted in the hands' null space),
 //!   `dx = dx1 + B^T (B B^T + l2^2 I)^-1 (W e2 - W J2 dx1)`, `B = W J2 P1`,
 //!   `P1 = I - J1^T (J1 J1^T + l1^2 I)^-1 J1`;
 //! * position limits: a joint whose step would cross a limit is clamped exactly onto it, its
@@ -34,7 +37,6 @@
 //! [`IkError::Unreachable`] with the final residuals when it stalls above tolerance, and
 //! [`WholeBodyIk::preview`] runs that check on a copy.
 
-use std::fmt;
 use std::sync::Arc;
 
 use nalgebra::{
@@ -42,12 +44,14 @@ use nalgebra::{
     Vector3,
 };
 
-use crate::model::{FrameId, KinematicState, ModelError, RobotModel};
+pub use crate::control::ik_settings::{IkConfig, IkError, IkReport};
+use crate::model::{FrameId, KinematicState, RobotModel};
 
 /// Rows of level 1: two feet (6 each) and the CoM (x, y).
 const L1_ROWS: usize = 14;
-/// Rows of level 2: two hands (6 each) and the chest tilt (2).
-const L2_ROWS: usize = 14;
+/// Rows of level 2: two hands (6 each), the chest tilt (2), the waist's and the chest's yaw
+/// from the feet's (1 each), and the waist's tilt (2).
+const L2_ROWS: usize = 18;
 
 /// A 6-D target for one hand's grasp frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -83,143 +87,6 @@ pub struct IkTargets {
     pub com_xy_m: Vector2<f64>,
 }
 
-/// Frames, locked joints and numerical settings of the solver.
-#[derive(Clone, Debug, PartialEq)]
-pub struct IkConfig {
-    /// Grasp frames, `[left, right]`.
-    pub hand_frames: [String; 2],
-    /// Sole frames, `[left, right]`.
-    pub foot_frames: [String; 2],
-    /// The frame kept upright (its z axis on world z).
-    pub chest_frame: String,
-    /// Weight of the chest-upright rows (per radian).
-    pub chest_weight: f64,
-    /// Joints the IK never moves (grippers, head).
-    pub locked_joints: Vec<String>,
-    /// Damping of level 1, in the units of its rows (m, rad).
-    pub damping_level1: f64,
-    /// Damping of level 2.
-    pub damping_level2: f64,
-    /// Largest position error one step tries to remove, m (keeps the linearisation valid).
-    pub max_step_lin_m: f64,
-    /// Largest orientation error one step tries to remove, rad.
-    pub max_step_ang_rad: f64,
-    /// Position tolerance of convergence, m.
-    pub tol_lin_m: f64,
-    /// Orientation tolerance of convergence, rad.
-    pub tol_ang_rad: f64,
-}
-
-impl IkConfig {
-    /// Settings for the project's HRP-2 URDF (`robots/hrp2/hrp2.urdf`).
-    pub fn hrp2() -> Self {
-        IkConfig {
-            hand_frames: ["LARM_GRASP".into(), "RARM_GRASP".into()],
-            foot_frames: ["LLEG_FT".into(), "RLEG_FT".into()],
-            chest_frame: "CHEST_LINK1".into(),
-            chest_weight: 1.0,
-            locked_joints: ["LARM_JOINT6", "RARM_JOINT6", "HEAD_JOINT0", "HEAD_JOINT1"]
-                .map(String::from)
-                .to_vec(),
-            // Level 1 Jacobian singular values are ~0.1-1 (m per rad) away from a straight
-            // knee; 1e-3 changes a regular step by < (1e-3/0.1)^2 = 1e-4 relative.
-            damping_level1: 1e-3,
-            // Level 2 damping bounds the step near arm singularities to |e| / (2 l2) and keeps
-            // Gauss-Newton from overshooting where the residual cannot vanish. Measured: with
-            // 1e-2 a hand target just beyond the shoulder-roll limit makes the upper body
-            // chatter in yaw (period-2, 0.027 rad per step); 5e-2 removes it. On regular steps
-            // (singular values >= 0.3) it shortens the step by (0.05 / 0.3)^2 < 3%, and it never
-            // moves the fixed point of a reachable target (there e = 0, so dx = 0).
-            damping_level2: 5e-2,
-            max_step_lin_m: 0.02,
-            max_step_ang_rad: 0.1,
-            tol_lin_m: 1e-3,
-            tol_ang_rad: 1e-2,
-        }
-    }
-}
-
-/// Residuals of the targets at the current solution.
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
-pub struct IkReport {
-    /// Foot position and orientation errors, (m, rad), `[left, right]`.
-    pub feet: [(f64, f64); 2],
-    /// Hand position and orientation errors, (m, rad), `[left, right]`; `None` without target.
-    pub hands: [Option<(f64, f64)>; 2],
-    /// Horizontal CoM error, m.
-    pub com_m: f64,
-    /// Chest tilt from upright, rad.
-    pub chest_tilt_rad: f64,
-    /// Joints clamped on a position limit in the last step.
-    pub clamped_joints: usize,
-    /// Factor the last step was divided by to respect velocity limits (1 = not limited).
-    pub velocity_scale: f64,
-    /// Norm of the last step `dx`.
-    pub step_norm: f64,
-    /// Steps taken (1 for [`WholeBodyIk::step`]).
-    pub iterations: usize,
-}
-
-impl IkReport {
-    /// Sum of every residual, m + rad (a scalar measure of progress).
-    pub fn total(&self) -> f64 {
-        self.feet.iter().map(|f| f.0 + f.1).sum::<f64>()
-            + self.hands.iter().flatten().map(|h| h.0 + h.1).sum::<f64>()
-            + self.com_m
-            + self.chest_tilt_rad
-    }
-
-    /// Whether every residual is within the given tolerances.
-    pub fn within(&self, tol_lin_m: f64, tol_ang_rad: f64) -> bool {
-        let pose_ok = |(l, a): (f64, f64)| l <= tol_lin_m && a <= tol_ang_rad;
-        self.feet.iter().all(|&f| pose_ok(f))
-            && self.hands.iter().flatten().all(|&h| pose_ok(h))
-            && self.com_m <= tol_lin_m
-            && self.chest_tilt_rad <= tol_ang_rad
-    }
-}
-
-/// Why the IK could not do what it was asked.
-#[derive(Clone, Debug, PartialEq)]
-pub enum IkError {
-    /// The model rejected an input (a frame name, the length of `q`, a NaN).
-    Model(ModelError),
-    /// A target or setting is not usable (non-finite, negative weight, non-positive dt).
-    BadInput {
-        /// Which input, and what is wrong with it.
-        what: String,
-    },
-    /// The solver stalled or ran out of iterations with residuals above tolerance: the targets
-    /// are out of reach (or conflict with balance or the joint limits).
-    Unreachable {
-        /// The residuals where it stopped (boxed: keeps `Result<_, IkError>` small).
-        report: Box<IkReport>,
-    },
-}
-
-impl fmt::Display for IkError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            IkError::Model(e) => write!(f, "whole-body IK: {e}"),
-            IkError::BadInput { what } => write!(f, "whole-body IK: bad input: {what}"),
-            IkError::Unreachable { report } => write!(
-                f,
-                "whole-body IK: targets unreachable: hands {:?} (m, rad), feet {:?}, CoM {:.4} m, \
-                 chest tilt {:.4} rad",
-                report.hands, report.feet, report.com_m, report.chest_tilt_rad
-            ),
-        }
-    }
-}
-
-impl std::error::Error for IkError {}
-
-impl From<ModelError> for IkError {
-    fn from(e: ModelError) -> Self {
-        IkError::Model(e)
-    }
-}
-
 /// Position and orientation error `[p_t - p; log(R_t R^T)]` (world), as a 6-vector.
 fn pose_error(target: &Isometry3<f64>, current: &Isometry3<f64>) -> [f64; 6] {
     let d = target.translation.vector - current.translation.vector;
@@ -247,6 +114,8 @@ pub struct WholeBodyIk {
     hands: [FrameId; 2],
     feet: [FrameId; 2],
     chest: FrameId,
+    /// The floating base's frame (the waist).
+    model_root: FrameId,
     locked: Vec<bool>,
     lower: Vec<f64>,
     upper: Vec<f64>,
@@ -306,12 +175,14 @@ impl WholeBodyIk {
         let nv = 6 + n;
         let (lower, upper) = model.position_limits();
         let velocity = model.joints().iter().map(|j| j.velocity).collect();
+        let model_root = model.root();
         Ok(WholeBodyIk {
             state: KinematicState::new(model),
             config,
             hands,
             feet,
             chest,
+            model_root,
             locked,
             lower,
             upper,
@@ -463,6 +334,38 @@ impl WholeBodyIk {
                 .copy_from(&(self.jac.row(3 + r) * w));
             self.e2[12 + r] = tilt[r].clamp(-ma, ma) * w;
         }
+        // Waist and chest facing the feet: the yaw error about world z, on the z row of each
+        // frame's angular Jacobian.
+        let yaw_of = |r: &nalgebra::Matrix3<f64>| r[(1, 0)].atan2(r[(0, 0)]);
+        let feet_yaw = {
+            let (l, r) = (&targets.feet[0].rotation, &targets.feet[1].rotation);
+            l.slerp(r, 0.5).euler_angles().2
+        };
+        let w = self.config.posture_weight;
+        let root = self.model_root;
+        for (row, frame) in [(14, root), (15, self.chest)] {
+            let yaw = yaw_of(&self.state.frame_rotation(frame).unwrap_or_default());
+            let e = (feet_yaw - yaw + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+                - std::f64::consts::PI;
+            self.state.frame_jacobian_into(frame, &mut self.jac)?;
+            self.j2.row_mut(row).copy_from(&(self.jac.row(5) * w));
+            self.e2[row] = e.clamp(-ma, ma) * w;
+        }
+        // Waist upright, as the chest above.
+        let zw = self
+            .state
+            .frame_rotation(root)
+            .unwrap_or_default()
+            .column(2)
+            .into_owned();
+        let tilt = zw.cross(&Vector3::z());
+        self.state.frame_jacobian_into(root, &mut self.jac)?;
+        for r in 0..2 {
+            self.j2
+                .row_mut(16 + r)
+                .copy_from(&(self.jac.row(3 + r) * w));
+            self.e2[16 + r] = tilt[r].clamp(-ma, ma) * w;
+        }
         Ok(report)
     }
 
@@ -601,20 +504,24 @@ impl WholeBodyIk {
         max_iterations: usize,
     ) -> Result<IkReport, IkError> {
         let (tl, ta) = (self.config.tol_lin_m, self.config.tol_ang_rad);
+        let tc = self.config.max_chest_tilt_rad.max(ta);
         // Stall: the summed residual (m + rad) has not improved by 1e-7 (a tenth of a micrometre,
         // 1e-4 of the position tolerance) in 100 steps.
         let mut best = f64::INFINITY;
         let mut since_best = 0;
         for it in 0..max_iterations {
             let before = self.step(targets, dt_s)?;
-            if before.within(tl, ta) {
+            if before.within(tl, ta, tc) {
                 let mut r = self.residuals(targets)?;
                 r.iterations = it + 1;
-                if r.within(tl, ta) {
+                if r.within(tl, ta, tc) {
                     return Ok(r);
                 }
             }
-            let cost = before.total();
+            // Progress as the solver weighs it: a chest that leans to let a hand reach further
+            // is no loss by its unweighted radians.
+            let cost =
+                before.total() - (1.0 - self.config.chest_weight.min(1.0)) * before.chest_tilt_rad;
             if cost < best - 1e-7 {
                 best = cost;
                 since_best = 0;
@@ -624,6 +531,9 @@ impl WholeBodyIk {
             if since_best >= 100 {
                 let mut r = self.residuals(targets)?;
                 r.iterations = it + 1;
+                if r.within(tl, ta, tc) {
+                    return Ok(r);
+                }
                 return Err(IkError::Unreachable {
                     report: Box::new(r),
                 });
@@ -631,7 +541,7 @@ impl WholeBodyIk {
         }
         let mut r = self.residuals(targets)?;
         r.iterations = max_iterations;
-        if r.within(tl, ta) {
+        if r.within(tl, ta, tc) {
             Ok(r)
         } else {
             Err(IkError::Unreachable {

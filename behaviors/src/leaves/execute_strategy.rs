@@ -35,7 +35,9 @@ use nalgebra::{Isometry3, Vector3};
 use crate::control::motion_error::MotionEvent;
 use crate::leaves::context::MissionContext;
 use crate::leaves::fail;
-use crate::leaves::strategy_cycle::{CyclePlan, begin_cycle, believed_after_cycle, wrap_angle};
+use crate::leaves::strategy_cycle::{
+    CyclePlan, CycleRefused, begin_cycle, believed_after_cycle, wrap_angle,
+};
 use crate::robot_io::Side;
 use crate::strategy::{HandConvention, MotionPlan, hand_poses};
 
@@ -60,6 +62,8 @@ pub struct ExecuteStrategy {
     failure_out: Out<Rc<str>>,
     cycles_done_in: In<i64>,
     cycles_done_out: Out<i64>,
+    heading_in: In<f64>,
+    heading_out: Out<f64>,
     run: Option<Run>,
 }
 
@@ -118,7 +122,7 @@ impl ExecuteStrategy {
                 PortSpec::output(
                     "failure",
                     PortType::String,
-                    "why it failed: motion_error, hand_separation or refused; none after success",
+                    "why it failed: motion_error, hand_separation, out_of_reach (the next cycle is beyond the arms' reach, without the strategy's until_out_of_reach) or refused; none after success",
                 )
                 .with_default_key("exec_failure"),
                 PortSpec::inout(
@@ -127,6 +131,12 @@ impl ExecuteStrategy {
                     "cycles already done: read at the start (unset: 0) to resume after a re-grasp, written as each cycle ends, 0 again once the strategy completes",
                 )
                 .with_default_key("cycles_done"),
+                PortSpec::inout(
+                    "start_heading_rad",
+                    PortType::Float,
+                    "the object's believed heading when the strategy started, rad: written at a start, read on a resume (cycles_done > 0), so that keep_heading takes back the heading lost since the first start, not since the resume",
+                )
+                .with_default_key("strategy_start_heading"),
             ],
         }
     }
@@ -139,12 +149,14 @@ impl ExecuteStrategy {
             estimator: p.input("estimator")?,
             cycles_done_in: p.input("cycles_done")?,
             cycles_done_out: p.output("cycles_done")?,
+            heading_in: p.input("start_heading_rad")?,
+            heading_out: p.output("start_heading_rad")?,
             failure_out: p.output("failure")?,
             run: None,
         }))
     }
 
-    fn start(&mut self, ctx: &mut TickCtx<'_, MissionContext>) -> Result<(), String> {
+    fn start(&mut self, ctx: &mut TickCtx<'_, MissionContext>) -> Result<(), CycleRefused> {
         let name = ctx.read(&self.strategy).map_err(|e| e.to_string())?;
         let grasp = ctx.read(&self.grasp).map_err(|e| e.to_string())?;
         let estimator = ctx.read(&self.estimator).map_err(|e| e.to_string())?;
@@ -164,10 +176,14 @@ impl ExecuteStrategy {
             .clone();
         let pose0 = *m.object.pose();
         let conv: HandConvention = m.config.hand_convention;
-        let heading0_rad = pose0.rotation.euler_angles().2;
+        let heading0_rad = match ctx.read(&self.heading_in) {
+            Ok(h) if done_before > 0 && h.is_finite() => h,
+            _ => pose0.rotation.euler_angles().2,
+        };
+        let _ = ctx.write(&self.heading_out, heading0_rad);
+        let m = ctx.user();
         let CyclePlan { plan, corr } =
-            begin_cycle(m, &strat.motion, heading0_rad, &pair, &conv, t0, true)
-                .map_err(|e| e.message)?;
+            begin_cycle(m, &strat.motion, heading0_rad, &pair, &conv, t0, true)?;
         // Operational direction of eq. (29): against the hands' motion over the strategy's
         // first step, the motion that loads the object first (raise: the weight; translate:
         // friction; rotate about an edge: the tipping moment, whose force at the hands is along
@@ -425,7 +441,12 @@ impl ExecuteStrategy {
                         let name = run.name.clone();
                         Self::stop(ctx);
                         self.run = None;
-                        let _ = ctx.write(&self.failure_out, Rc::from("refused"));
+                        let kind = if e.out_of_reach {
+                            "out_of_reach"
+                        } else {
+                            "refused"
+                        };
+                        let _ = ctx.write(&self.failure_out, Rc::from(kind));
                         return fail(ctx, "execute_strategy", format!("{name}: {}", e.message));
                     }
                 }
@@ -445,8 +466,13 @@ impl haul_engine::Leaf<MissionContext> for ExecuteStrategy {
         self.run = None;
         if let Err(e) = self.start(ctx) {
             Self::stop(ctx);
-            let _ = ctx.write(&self.failure_out, Rc::from("refused"));
-            return fail(ctx, "execute_strategy", e);
+            let kind = if e.out_of_reach {
+                "out_of_reach"
+            } else {
+                "refused"
+            };
+            let _ = ctx.write(&self.failure_out, Rc::from(kind));
+            return fail(ctx, "execute_strategy", e.message);
         }
         self.step(ctx)
     }

@@ -9,6 +9,7 @@ use haul_engine::{
 use crate::leaves::context::MissionContext;
 use crate::leaves::fail;
 use crate::leaves::geometry::{HandPair, grasp_and_pregrasp};
+use crate::leaves::grasp_approach::{CONTACT_FORCE_N, GraspApproach};
 use crate::robot_io::{GripRequest, Side};
 
 /// Sim time a gripper gets to report that it holds, or has let go, s.
@@ -22,13 +23,41 @@ const GRASP_SETTLE_S: f64 = 0.5;
 /// Ramp of the hands' target forces to zero before a release opens the grippers, s.
 const RELEASE_RAMP_S: f64 = 1.0;
 
+/// A release opens the grippers once each hand's force is below this, N, after the hands were
+/// re-held where they are (see [`Grip`])...
+const RELEASE_RELAXED_N: f64 = 3.0;
+
+/// ... or after this long, s.
+const RELEASE_RELAX_MAX_S: f64 = 1.0;
+
+/// `reach` corrects the hands' grasp poses until the measured poses are within this of them, m...
+const REACH_TOLERANCE_M: f64 = 0.001;
+
+/// ... in at most this many corrections...
+const REACH_CORRECTIONS: u8 = 3;
+
+/// ... each a move of this long, s, measured this long after the move ends, s.
+const REACH_CORRECTION_S: (f64, f64) = (0.3, 0.2);
+
 /// `reach`: both hands to the pre-grasp then the grasp pose of a grasp pair.
+///
+/// The joint servos do not put a hand exactly where the IK asks: measured at the cupboard's
+/// re-grasp after its probes, both hands sat 5 mm to the robot's right of their commands (the
+/// whole upper body, from the servos' compliance), so one palm pressed its face with 40 N and
+/// the other stayed 13 mm out, beyond the gripper's 1 cm capture. So once at the grasp pose the
+/// leaf measures the hands (encoders and IMU, [`crate::model::BaseEstimator`]) and moves each
+/// command by its error, until every hand is within 1 mm of its grasp pose (at most three
+/// times).
 pub struct Reach {
     pair: In<Rc<str>>,
     move_s: In<f64>,
     clearance: In<f64>,
     standoff: In<f64>,
     phase: u8,
+    /// The grasp poses, and the commands that correct for the servos' error.
+    grasp: Option<(HandPair, HandPair)>,
+    corrections: u8,
+    settled_since_s: Option<f64>,
 }
 
 impl Reach {
@@ -36,7 +65,7 @@ impl Reach {
     pub fn spec() -> LeafSpec {
         LeafSpec {
             name: "reach",
-            doc: "Moves both hands to the pre-grasp, then the grasp pose of a grasp pair (whole-body IK checks reach).",
+            doc: "Moves both hands to the pre-grasp, then the grasp pose of a grasp pair (whole-body IK checks reach), then corrects each hand's command by its measured error until within 1 mm (at most 3 times; a hand already pressing on something with over 8 N is left as it is).",
             kind: LeafKind::Action,
             ports: vec![
                 PortSpec::input("grasp", PortType::String, "grasp pair name of the object model, or {key}")
@@ -59,6 +88,9 @@ impl Reach {
             clearance: p.input("clearance_m")?,
             standoff: p.input("standoff_m")?,
             phase: 0,
+            grasp: None,
+            corrections: 0,
+            settled_since_s: None,
         }))
     }
 
@@ -111,7 +143,45 @@ impl Leaf<MissionContext> for Reach {
             return Status::Running;
         }
         if self.phase == 2 {
-            return Status::Success;
+            let measured = c.state().hand_pose;
+            let wrench = c.state().hand_wrench;
+            let now = ctx.now_s();
+            let since = *self.settled_since_s.get_or_insert(now);
+            if now - since < REACH_CORRECTION_S.1 {
+                return Status::Running;
+            }
+            let Some((goal, mut command)) = self.grasp else {
+                return Status::Success;
+            };
+            // A hand that already presses on something is not pushed further: its grasp pose
+            // is inside a face the belief put a little off (measured: 75 N on the speaker
+            // cabinet's face when corrected anyway); the grasp's approach handles the rest.
+            let error = [0, 1].map(|i| {
+                if wrench[i].force.norm() > CONTACT_FORCE_N {
+                    nalgebra::Vector3::zeros()
+                } else {
+                    measured[i].translation.vector - goal[i].translation.vector
+                }
+            });
+            if error.iter().all(|e| e.norm() <= REACH_TOLERANCE_M)
+                || self.corrections >= REACH_CORRECTIONS
+            {
+                return Status::Success;
+            }
+            for (cmd, e) in command.iter_mut().zip(error) {
+                cmd.translation.vector -= e;
+            }
+            if let Err(e) = ctx
+                .user()
+                .controller
+                .move_hands([Some(command[0]), Some(command[1])], REACH_CORRECTION_S.0)
+            {
+                return fail(ctx, "reach", format!("grasp pose correction: {e}"));
+            }
+            self.grasp = Some((goal, command));
+            self.corrections += 1;
+            self.settled_since_s = None;
+            return Status::Running;
         }
         let (goals, dur) = match (self.goals(ctx), ctx.read(&self.move_s)) {
             (Ok(g), Ok(d)) => (g, d),
@@ -126,6 +196,9 @@ impl Leaf<MissionContext> for Reach {
         {
             return fail(ctx, "reach", format!("grasp pose: {e}"));
         }
+        self.grasp = Some((grasp, grasp));
+        self.corrections = 0;
+        self.settled_since_s = None;
         self.phase = 2;
         Status::Running
     }
@@ -139,10 +212,17 @@ impl Leaf<MissionContext> for Reach {
 /// `grasp` / `release`: closes or opens both grippers and waits for the holding flags.
 pub struct Grip {
     close: bool,
+    /// Grasp only: how far a hand that has not caught may move on towards the other, m.
+    approach_m: Option<In<f64>>,
+    /// Grasp only: the guarded approach, once started, and the grasp's time-out, s.
+    approach: Option<(GraspApproach, f64)>,
     start_s: f64,
     held_since_s: Option<f64>,
     /// Release only: the hands' target forces are still ramping down.
     unloading: bool,
+    /// Release only: since when, s, the hands have been re-held where they are, to let the
+    /// grasps relax before the grippers open.
+    relaxing_since_s: Option<f64>,
     /// Release only: the held hands' midpoint when the release began, world frame, m.
     release_mid_m: Option<nalgebra::Vector3<f64>>,
 }
@@ -160,24 +240,43 @@ impl Grip {
         LeafSpec {
             name: if close { "grasp" } else { "release" },
             doc: if close {
-                "Closes both grippers; succeeds 0.5 s after both report holding, fails if they do not within 1 s."
+                "Closes both grippers; a hand that does not catch at once moves on towards the other (approach_m, 1 cm/s) until it catches or presses the face with 8 N. Succeeds 0.5 s after both report holding, fails if they do not within 1 s after the approach."
             } else {
-                "Ramps the hands' target forces to zero (1 s, after the preview window), then opens both grippers; succeeds when neither holds, fails 1 s after opening if one still does."
+                "Re-holds the hands where they are at the default impedance, ramps their target forces to zero (1 s, after the preview window), lets them give way until each feels under 3 N (at most 1 s), then opens both grippers; succeeds when neither holds, fails 1 s after opening if one still does."
             },
             kind: LeafKind::Action,
-            ports: vec![],
+            ports: if close {
+                vec![PortSpec::input("approach_m", PortType::Float, "how far a hand whose gripper has not caught may move on towards the other hand, at 1 cm/s, until it catches or pushes the face with 8 N, m (0: no approach)")
+                    .with_default(Value::Float(0.012))]
+            } else {
+                vec![]
+            },
         }
     }
 
-    /// Builds an instance.
+    /// Builds a `grasp`.
+    pub fn make_grasp(p: &PortIndex<'_>) -> Result<Box<dyn Leaf<MissionContext>>, String> {
+        let mut g = Grip::new(true);
+        g.approach_m = Some(p.input("approach_m")?);
+        Ok(Box::new(g))
+    }
+
+    /// Builds a `grasp` (`close`, with the default approach) or a `release`.
     pub fn make(close: bool) -> Box<dyn Leaf<MissionContext>> {
-        Box::new(Grip {
+        Box::new(Grip::new(close))
+    }
+
+    fn new(close: bool) -> Grip {
+        Grip {
             close,
+            approach_m: None,
+            approach: None,
             start_s: 0.0,
             held_since_s: None,
             unloading: false,
+            relaxing_since_s: None,
             release_mid_m: None,
-        })
+        }
     }
 }
 
@@ -192,6 +291,13 @@ impl Leaf<MissionContext> for Grip {
         };
         let c = &mut ctx.user().controller;
         self.unloading = !self.close;
+        self.relaxing_since_s = None;
+        if !self.close
+            && let Err(e) = c.soften_hold()
+        {
+            return fail(ctx, "release", e.to_string());
+        }
+        self.approach = None;
         self.release_mid_m = if self.close { None } else { held_midpoint(c) };
         for s in Side::BOTH {
             if self.close {
@@ -238,7 +344,34 @@ impl Leaf<MissionContext> for Grip {
                     );
                 }
             }
+            // With the target at zero the impedance offset of eq. (27) still holds the hands
+            // off their references, by as much as the held object's friction allows (2.85 cm
+            // after Fig. 16's push: 11.4 N per hand at 400 N/m). Dropping it as the grippers
+            // open sprang the hands back by that much in one period, which jerked the whole
+            // body (a foot lifted 2.6 cm and slid back 4.5 cm, measured, and the re-grasp then
+            // reached 4.5 cm short). So the hands are first re-held where they are commanded,
+            // with a fresh impedance (offset zero) and a zero target: each gives way to what
+            // its grasp still pulls until the force is gone, then the grippers open with
+            // nothing to spring back.
+            if let Err(e) = ctx.user().controller.soften_hold() {
+                return fail(ctx, "release", e.to_string());
+            }
+            self.relaxing_since_s = Some(now);
+            return Status::Running;
+        }
+        if let Some(since) = self.relaxing_since_s {
+            let now = ctx.now_s();
             let c = &mut ctx.user().controller;
+            let relaxed = Side::BOTH
+                .iter()
+                .all(|s| c.state().hand_wrench[s.index()].force.norm() < RELEASE_RELAXED_N);
+            if !relaxed && now - since < RELEASE_RELAX_MAX_S {
+                return Status::Running;
+            }
+            self.relaxing_since_s = None;
+            self.start_s = now;
+            // The hands stay held at their commands, now with the small offset they relaxed by.
+            c.hold();
             for s in Side::BOTH {
                 let _ = c.set_impedance(s, false);
                 c.grip(s, GripRequest::Release);
@@ -255,6 +388,28 @@ impl Leaf<MissionContext> for Grip {
         for s in Side::BOTH {
             if holding[s.index()] != self.close {
                 ctx.user().controller.grip(s, req);
+            }
+        }
+        let mut timeout_s = GRIP_TIMEOUT_S;
+        if self.close {
+            // A hand that did not catch at once approaches on (grasp_approach).
+            if self.approach.is_none() {
+                let allowance_m = match &self.approach_m {
+                    Some(port) => match ctx.read(port) {
+                        Ok(v) if v.is_finite() && v >= 0.0 => v,
+                        Ok(v) => return fail(ctx, "grasp", format!("approach_m {v} must be >= 0")),
+                        Err(e) => return fail(ctx, "grasp", e.to_string()),
+                    },
+                    None => 0.0,
+                };
+                match GraspApproach::start(&mut ctx.user().controller, holding, allowance_m) {
+                    Ok((a, duration_s)) => self.approach = Some((a, GRIP_TIMEOUT_S + duration_s)),
+                    Err(e) => return fail(ctx, "grasp", e),
+                }
+            }
+            if let Some((a, t)) = &mut self.approach {
+                a.update(&mut ctx.user().controller, holding);
+                timeout_s = *t;
             }
         }
         let done = if self.close {
@@ -286,12 +441,12 @@ impl Leaf<MissionContext> for Grip {
             };
         }
         self.held_since_s = None;
-        if ctx.now_s() - self.start_s > GRIP_TIMEOUT_S {
+        if ctx.now_s() - self.start_s > timeout_s {
             let what = if self.close { "grasp" } else { "release" };
             return fail(
                 ctx,
                 what,
-                format!("grippers report holding {holding:?} after {GRIP_TIMEOUT_S} s"),
+                format!("grippers report holding {holding:?} after {timeout_s} s"),
             );
         }
         Status::Running

@@ -2,7 +2,7 @@
 //!
 //! * [`context::MissionContext`]: the tree's user context (controller, object model,
 //!   strategies, robot-derived thresholds, record); the runner steps it between ticks.
-//! * [`hands`]: `reach`, `grasp`, `release`.
+//! * [`hands`]: `reach`, `grasp`, `release`; [`grasp_approach`]: the grasp's guarded approach.
 //! * [`leaving_floor_spo`], [`tilt_slide_spo`]: the two SPOs of Sec. III.
 //! * [`key_motion_spo`]: the generic key-motion SPO (eqs. 6-9) for any probe named in the
 //!   strategies' YAML.
@@ -18,6 +18,7 @@ pub mod choice;
 pub mod context;
 pub mod execute_strategy;
 pub mod geometry;
+pub mod grasp_approach;
 pub mod hands;
 pub mod key_motion_spo;
 pub mod leaving_floor_spo;

@@ -3,7 +3,7 @@
 
 use nalgebra::Isometry3;
 
-use super::Controller;
+use super::{ControlError, Controller};
 use crate::control::pose_reference::PoseReference;
 use crate::robot_io::Side;
 
@@ -46,9 +46,34 @@ impl Controller {
     /// hold under an impedance that stays on).
     pub fn hold(&mut self) {
         for s in Side::BOTH {
-            if !matches!(self.hands[s.index()], PoseReference::Free) {
-                self.hands[s.index()] = PoseReference::Hold(self.state.hand_command[s.index()]);
-            }
+            self.hold_hand(s);
         }
+    }
+
+    /// Holds one hand where it is commanded now (a free hand stays free).
+    pub fn hold_hand(&mut self, side: Side) {
+        let i = side.index();
+        if !matches!(self.hands[i], PoseReference::Free) {
+            self.hands[i] = PoseReference::Hold(self.state.hand_command[i]);
+        }
+    }
+
+    /// Holds every held hand where it is commanded now, grip compensation off (the command
+    /// already has its turn), and restarts its impedance at the configured gains from a zero
+    /// offset: the command does not move, and from here the hand gives way to its force error
+    /// at the default stiffness. Before unloading a held object: at a strategy's stiff hold
+    /// (the pivot's 6000 N/m) the measured force followed a target ramped to zero poorly, the
+    /// CoM moved back with the target (eq. (28)) while the object still pulled, and the ZMP
+    /// reached the heel (the cupboard, measured: both feet slid 2.4 cm).
+    pub fn soften_hold(&mut self) -> Result<(), ControlError> {
+        self.hold();
+        for s in Side::BOTH {
+            if matches!(self.hands[s.index()], PoseReference::Free) {
+                continue;
+            }
+            self.set_grip_compensation(s, None);
+            self.set_impedance(s, true)?;
+        }
+        Ok(())
     }
 }

@@ -10,7 +10,8 @@
 //! 4. ZMP modification, eq. (28): the ZMP reference for preview control that keeps the full ZMP
 //!    at the support centre under the target hand wrenches;
 //! 5. preview control of the CoM (cart-table model) on that reference;
-//! 6. one whole-body IK step: hands, feet fixed, CoM, chest upright; its joint angles are the
+//! 6. one whole-body IK step: hands, feet fixed, CoM, and (softly, where the hands allow) the
+//!    chest upright and the waist upright and facing the feet; its joint angles are the
 //!    command.
 //!
 //! Leaves talk to it only through requests ([`Controller::move_hand`],
