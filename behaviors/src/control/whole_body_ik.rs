@@ -326,45 +326,38 @@ impl WholeBodyIk {
         if zc.z < 0.0 {
             report.chest_tilt_rad = std::f64::consts::PI - report.chest_tilt_rad;
         }
+        // Waist and chest facing the feet: the yaw error about world z, on the z row of each
+        // frame's angular Jacobian; the waist upright as the chest. One Jacobian per frame.
+        let yaw_error = |r: &nalgebra::Matrix3<f64>| {
+            let (l, f) = (&targets.feet[0].rotation, &targets.feet[1].rotation);
+            let feet_yaw = l.slerp(f, 0.5).euler_angles().2;
+            let yaw = r[(1, 0)].atan2(r[(0, 0)]);
+            ((feet_yaw - yaw + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
+                - std::f64::consts::PI)
+                .clamp(-ma, ma)
+        };
+        let (wc, wp) = (self.config.chest_weight, self.config.posture_weight);
+        let chest_rot = self.state.frame_rotation(self.chest).unwrap_or_default();
         self.state.frame_jacobian_into(self.chest, &mut self.jac)?;
-        let w = self.config.chest_weight;
         for r in 0..2 {
             self.j2
                 .row_mut(12 + r)
-                .copy_from(&(self.jac.row(3 + r) * w));
-            self.e2[12 + r] = tilt[r].clamp(-ma, ma) * w;
+                .copy_from(&(self.jac.row(3 + r) * wc));
+            self.e2[12 + r] = tilt[r].clamp(-ma, ma) * wc;
         }
-        // Waist and chest facing the feet: the yaw error about world z, on the z row of each
-        // frame's angular Jacobian.
-        let yaw_of = |r: &nalgebra::Matrix3<f64>| r[(1, 0)].atan2(r[(0, 0)]);
-        let feet_yaw = {
-            let (l, r) = (&targets.feet[0].rotation, &targets.feet[1].rotation);
-            l.slerp(r, 0.5).euler_angles().2
-        };
-        let w = self.config.posture_weight;
+        self.j2.row_mut(15).copy_from(&(self.jac.row(5) * wp));
+        self.e2[15] = yaw_error(&chest_rot) * wp;
         let root = self.model_root;
-        for (row, frame) in [(14, root), (15, self.chest)] {
-            let yaw = yaw_of(&self.state.frame_rotation(frame).unwrap_or_default());
-            let e = (feet_yaw - yaw + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
-                - std::f64::consts::PI;
-            self.state.frame_jacobian_into(frame, &mut self.jac)?;
-            self.j2.row_mut(row).copy_from(&(self.jac.row(5) * w));
-            self.e2[row] = e.clamp(-ma, ma) * w;
-        }
-        // Waist upright, as the chest above.
-        let zw = self
-            .state
-            .frame_rotation(root)
-            .unwrap_or_default()
-            .column(2)
-            .into_owned();
-        let tilt = zw.cross(&Vector3::z());
+        let root_rot = self.state.frame_rotation(root).unwrap_or_default();
+        let tilt = root_rot.column(2).into_owned().cross(&Vector3::z());
         self.state.frame_jacobian_into(root, &mut self.jac)?;
+        self.j2.row_mut(14).copy_from(&(self.jac.row(5) * wp));
+        self.e2[14] = yaw_error(&root_rot) * wp;
         for r in 0..2 {
             self.j2
                 .row_mut(16 + r)
-                .copy_from(&(self.jac.row(3 + r) * w));
-            self.e2[16 + r] = tilt[r].clamp(-ma, ma) * w;
+                .copy_from(&(self.jac.row(3 + r) * wp));
+            self.e2[16 + r] = tilt[r].clamp(-ma, ma) * wp;
         }
         Ok(report)
     }
