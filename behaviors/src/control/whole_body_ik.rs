@@ -328,9 +328,11 @@ impl WholeBodyIk {
         }
         // Waist and chest facing the feet: the yaw error about world z, on the z row of each
         // frame's angular Jacobian; the waist upright as the chest. One Jacobian per frame.
-        let yaw_error = |r: &nalgebra::Matrix3<f64>| {
+        let feet_yaw = {
             let (l, f) = (&targets.feet[0].rotation, &targets.feet[1].rotation);
-            let feet_yaw = l.slerp(f, 0.5).euler_angles().2;
+            l.slerp(f, 0.5).euler_angles().2
+        };
+        let yaw_error = |r: &nalgebra::Matrix3<f64>| {
             let yaw = r[(1, 0)].atan2(r[(0, 0)]);
             ((feet_yaw - yaw + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU)
                 - std::f64::consts::PI)

@@ -261,7 +261,8 @@ impl Grip {
         Ok(Box::new(g))
     }
 
-    /// Builds a `grasp` (`close`, with the default approach) or a `release`.
+    /// Builds a `release` (`close` false), or a `grasp` without the guarded approach (`close`
+    /// true; [`Grip::make_grasp`] reads the approach from its port).
     pub fn make(close: bool) -> Box<dyn Leaf<MissionContext>> {
         Box::new(Grip::new(close))
     }
