@@ -5,6 +5,12 @@
 
 mod common;
 
+/// Runs `tree` on the cupboard; returns the summary and the exit code.
+fn run(tree: &str) -> (serde_json::Value, Option<i32>) {
+    let o = common::bt_run(&[tree, "--object", "cupboard", "--json"]);
+    (common::summary(&o), o.status.code())
+}
+
 fn displacement_m(s: &serde_json::Value) -> f64 {
     let d = &s["object_displacement_m"];
     (0..3)
@@ -16,15 +22,9 @@ fn displacement_m(s: &serde_json::Value) -> f64 {
 
 #[test]
 fn a_grasp_from_16_mm_catches_by_approaching_and_does_not_push_the_object() {
-    let o = common::bt_run(&[
-        "tests/trees/grasp_from_afar.yaml",
-        "--object",
-        "cupboard",
-        "--json",
-    ]);
-    let s = common::summary(&o);
+    let (s, code) = run("tests/trees/grasp_from_afar.yaml");
     assert_eq!(s["status"], "success", "{s}");
-    assert_eq!(o.status.code(), Some(0));
+    assert_eq!(code, Some(0));
     // The hands stop when they catch, at 1 cm/s, before their palms press the face: the 20 kg
     // cupboard (static friction 0.6 m g = 119 N) is not moved by the approach.
     let d = displacement_m(&s);
@@ -33,15 +33,9 @@ fn a_grasp_from_16_mm_catches_by_approaching_and_does_not_push_the_object() {
 
 #[test]
 fn without_the_approach_the_same_grasp_misses() {
-    let o = common::bt_run(&[
-        "tests/trees/grasp_from_afar_no_approach.yaml",
-        "--object",
-        "cupboard",
-        "--json",
-    ]);
-    let s = common::summary(&o);
+    let (s, code) = run("tests/trees/grasp_from_afar_no_approach.yaml");
     assert_eq!(s["status"], "failure", "{s}");
-    assert_eq!(o.status.code(), Some(1), "a failed tree exits 1");
+    assert_eq!(code, Some(1), "a failed tree exits 1");
     let notes = s["notes"].to_string();
     assert!(
         notes.contains("grasp: grippers report holding [false, false]"),
