@@ -6,11 +6,6 @@
 //! * lift: the object raised at least 0.05 m and carried at least 0.10 m forward;
 //! * push: moved at least 0.15 m forward;
 //! * pivot: moved at least 0.10 m (horizontal distance of the footprint's centre).
-//!
-//! The bookshelf's pivot falls short of 0.10 m: its arms run out of reach after four cycles,
-//! at 0.085 m (README, Known gaps). Its distance test is ignored with that reason
-//! (`cargo test --test carry_sim -- --ignored` runs it); its strategy, status and no-fall are
-//! asserted, and that it ended at the arms' reach.
 
 mod common;
 
@@ -52,13 +47,8 @@ fn pushed(object: &str) {
     assert!(dx >= 0.15, "{object}: pushed {dx} m: {s}");
 }
 
-fn pivoted(object: &str) -> (Value, f64) {
-    let (s, _, moved) = carried(object, "pivot");
-    (s, moved)
-}
-
 fn pivoted_at_least_0_10_m(object: &str) {
-    let (s, moved) = pivoted(object);
+    let (s, _, moved) = carried(object, "pivot");
     assert!(moved >= 0.10, "{object}: pivoted {moved} m: {s}");
 }
 
@@ -93,16 +83,6 @@ fn storage_bin_is_pushed() {
 }
 
 #[test]
-fn bookshelf_is_pivoted_without_falling() {
-    let (s, moved) = pivoted("bookshelf");
-    let notes = s["notes"].to_string();
-    // It ends because the next cycle is out of reach, not on an error.
-    assert!(notes.contains("out of the arms' reach"), "{notes}");
-    assert!(moved > 0.0, "bookshelf: pivoted {moved} m");
-}
-
-#[test]
-#[ignore = "known gap (README): the arms run out of reach after 4 cycles, at 0.085 m"]
 fn bookshelf_is_pivoted_at_least_0_10_m() {
     pivoted_at_least_0_10_m("bookshelf");
 }

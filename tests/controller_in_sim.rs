@@ -85,8 +85,8 @@ impl Run {
     }
 
     /// Both hands to the wall (2 s), then impedance on and a 2 s minimum-jerk ramp to 30 N each,
-    /// which the controller starts one preview window (1.6 s) after the request: the force is
-    /// reached 6.1 s into the run.
+    /// which the controller starts `force_ramp_lead_s` (1.0 s) after the request: the force is
+    /// reached 5.5 s into the run.
     fn push_wall(&mut self) {
         self.run(0.5, |_| {});
         let r = UnitQuaternion::from_euler_angles(0.0, -std::f64::consts::FRAC_PI_2, 0.0);

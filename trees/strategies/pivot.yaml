@@ -6,8 +6,9 @@
 # Onto one corner, not one edge: tipped forward only, the object stands on both front corners,
 # and a turn about one of them drags the other over the floor against mu N / 2 (about 60 N for
 # the cupboard), which the hands cannot give; the turn stalled (measured: 0.05 of 0.08 rad). So
-# a cycle tips forward 0.05 rad over the front edge, rolls 0.03 rad over the left corner (the
-# right corner rises by width x 0.03, 1 cm on the cupboard), turns 0.08 rad about it, rolls
+# a cycle tips forward 0.03 rad over the front edge (the back edge rises depth x 0.03: 9 mm
+# on the 0.30 m deep bookshelf, 13.5 mm on the 0.45 m cupboard), rolls 0.03 rad over the left
+# corner (the right corner rises by width x 0.03, 1 cm on the cupboard), turns 0.08 rad about it, rolls
 # back, does the mirror image about the right corner, and sets the object down. Held on one
 # corner, the hands carry the gravity moment about it: m g times the CoM's horizontal distance
 # from the corner over the grasp height, about 35 N forward and 35 N sideways for the cupboard.
@@ -21,7 +22,17 @@
 #
 # Per corner turn of gamma the footprint centre advances by about (width / 2) gamma, so a cycle
 # of two turns advances width x gamma: 0.020 m for the PC case and the speaker cabinet (0.25 m
-# wide) at 0.08 rad, 0.028 m for the cupboard. Six cycles plan 0.12-0.19 m.
+# wide) at 0.08 rad, 0.028 m for the cupboard. Seven cycles plan 0.14-0.22 m.
+#
+# The tip is the cycle's largest reach: a hand at height h swings forward by h x tip angle
+# (4.3 cm on the speaker cabinet at 0.85 m with the 0.05 rad used before; 2.6 cm now), and the
+# first cycle beyond the hands' reach is refused.
+#
+# Speed: 0.1 rad/s for the tip and the rolls, 0.18 rad/s for the turns, a 2.7 s cycle. Slower
+# cycles did not pivot reliably further. Measured for the speaker cabinet, cupboard, bookshelf
+# and PC case: 0.111, 0.164, 0.135, 0.130 m at these durations; 0.121, 0.187, 0.135, 0.129 m at
+# 4/3 of them; 0.119, 0.157, 0.078, 0.131 m at 8/3 of them (the durations used before). The
+# mission's wall time is mostly simulated time (README, Performance).
 #
 # Each cycle is planned from where the hands say the object is (execute_strategy), and
 # `keep_heading` lets the last turn of a cycle take back the heading lost so far. The robot
@@ -41,21 +52,21 @@ key_motion:
   displacement: { v: ["*", "*", "*", "*", ">$theta_h_th", "*"] }
 grasp: highest               # Sec. III-D 2 / Fig. 6: tilting needs less force high
 motion:
-  cycles: 6
+  cycles: 7
   keep_heading: true
   until_out_of_reach: true
   steps:
     # tip forward onto the front edge
-    - rotate: { about: front_bottom_edge, angle_rad: 0.05, duration_s: 0.8 }
+    - rotate: { about: front_bottom_edge, angle_rad: 0.03, duration_s: 0.3 }
     # left front corner: roll onto it (negative about +x lifts the right corner), turn, roll back
-    - rotate: { about: left_front_corner, axis: [1, 0, 0], angle_rad: -0.03, duration_s: 0.8 }
-    - rotate: { about: left_front_corner, axis: vertical, angle_rad: 0.08, duration_s: 1.2 }
-    - rotate: { about: left_front_corner, axis: [1, 0, 0], angle_rad: 0.03, duration_s: 0.8 }
+    - rotate: { about: left_front_corner, axis: [1, 0, 0], angle_rad: -0.03, duration_s: 0.3 }
+    - rotate: { about: left_front_corner, axis: vertical, angle_rad: 0.08, duration_s: 0.45 }
+    - rotate: { about: left_front_corner, axis: [1, 0, 0], angle_rad: 0.03, duration_s: 0.3 }
     # right front corner: the mirror image, turning back to the original heading
-    - rotate: { about: right_front_corner, axis: [1, 0, 0], angle_rad: 0.03, duration_s: 0.8 }
-    - rotate: { about: right_front_corner, axis: vertical, angle_rad: -0.08, duration_s: 1.2 }
-    - rotate: { about: right_front_corner, axis: [1, 0, 0], angle_rad: -0.03, duration_s: 0.8 }
+    - rotate: { about: right_front_corner, axis: [1, 0, 0], angle_rad: 0.03, duration_s: 0.3 }
+    - rotate: { about: right_front_corner, axis: vertical, angle_rad: -0.08, duration_s: 0.45 }
+    - rotate: { about: right_front_corner, axis: [1, 0, 0], angle_rad: -0.03, duration_s: 0.3 }
     # set it down on its base
-    - rotate: { about: front_bottom_edge, angle_rad: -0.05, duration_s: 0.8 }
+    - rotate: { about: front_bottom_edge, angle_rad: -0.03, duration_s: 0.3 }
 # Stiff hands for the forces of the roll onto one corner (see the top).
 hands: { translation_stiffness_n_m: 6000.0 }

@@ -51,6 +51,7 @@ const REACH_CORRECTION_S: (f64, f64) = (0.3, 0.2);
 pub struct Reach {
     pair: In<Rc<str>>,
     move_s: In<f64>,
+    approach_s: In<f64>,
     clearance: In<f64>,
     standoff: In<f64>,
     phase: u8,
@@ -70,8 +71,10 @@ impl Reach {
             ports: vec![
                 PortSpec::input("grasp", PortType::String, "grasp pair name of the object model, or {key}")
                     .with_default_key("grasp"),
-                PortSpec::input("move_s", PortType::Float, "duration of each of the two moves, s")
+                PortSpec::input("move_s", PortType::Float, "duration of the move to the pre-grasp pose, s")
                     .with_default(Value::Float(2.0)),
+                PortSpec::input("approach_s", PortType::Float, "duration of the move from the pre-grasp to the grasp pose (clearance_m + standoff_m, about 5 cm), s")
+                    .with_default(Value::Float(0.8)),
                 PortSpec::input("clearance_m", PortType::Float, "pre-grasp distance out from each side face, m")
                     .with_default(Value::Float(0.04)),
                 PortSpec::input("standoff_m", PortType::Float, "grasp pose distance out from the grasp point, m (the palm tip of an inward-turned hand would otherwise press into the face; keep it inside the gripper's capture range)")
@@ -85,6 +88,7 @@ impl Reach {
         Ok(Box::new(Reach {
             pair: p.input("grasp")?,
             move_s: p.input("move_s")?,
+            approach_s: p.input("approach_s")?,
             clearance: p.input("clearance_m")?,
             standoff: p.input("standoff_m")?,
             phase: 0,
@@ -183,7 +187,7 @@ impl Leaf<MissionContext> for Reach {
             self.settled_since_s = None;
             return Status::Running;
         }
-        let (goals, dur) = match (self.goals(ctx), ctx.read(&self.move_s)) {
+        let (goals, dur) = match (self.goals(ctx), ctx.read(&self.approach_s)) {
             (Ok(g), Ok(d)) => (g, d),
             (Err(e), _) => return fail(ctx, "reach", e),
             (_, Err(e)) => return fail(ctx, "reach", e.to_string()),
@@ -242,7 +246,7 @@ impl Grip {
             doc: if close {
                 "Closes both grippers; a hand that does not catch at once moves on towards the other (approach_m, 1 cm/s) until it catches or presses the face with 8 N. Succeeds 0.5 s after both report holding, fails if they do not within 1 s after the approach."
             } else {
-                "Re-holds the hands where they are at the default impedance, ramps their target forces to zero (1 s, after the preview window), lets them give way until each feels under 3 N (at most 1 s), then opens both grippers; succeeds when neither holds, fails 1 s after opening if one still does."
+                "Re-holds the hands where they are at the default impedance, ramps their target forces to zero (over 1 s, starting 1 s after the request), lets them give way until each feels under 3 N (at most 1 s), then opens both grippers; succeeds when neither holds, fails 1 s after opening if one still does."
             },
             kind: LeafKind::Action,
             ports: if close {

@@ -28,7 +28,7 @@ use crate::control::impedance::{HandImpedance, ImpedanceParams};
 use crate::control::motion_error::{MotionErrorDetector, MotionErrorParams, MotionEvent};
 use crate::control::pose_reference::{PoseReference, min_jerk};
 use crate::control::preview_control::{PreviewController, PreviewParams};
-use crate::control::whole_body_ik::{HandTarget, IkConfig, IkTargets, WholeBodyIk};
+use crate::control::whole_body_ik::{HandTarget, IkConfig, IkError, IkTargets, WholeBodyIk};
 use crate::control::zmp_modification::ZmpModifier;
 use crate::model::{BaseEstimator, FrameId, KinematicState, RobotModel, gravity_torques};
 use crate::robot_io::{ForceSensor, GRASP_FRAMES, GripRequest, Side, Wrench};
@@ -47,6 +47,14 @@ pub const GRIP_COMPENSATION_TAU_S: f64 = 0.05;
 pub const GRIP_COMPENSATION_MAX_RAD: f64 = 0.1;
 /// IK iterations of that decision.
 const REACH_CHECK_ITERATIONS: usize = 1000;
+
+/// Hand residual, m and rad, at which a goal the IK stalls short of still counts as reached.
+/// Near the edge of the arms' workspace the damped solver can stall a millimetre or two short
+/// of its 1 mm convergence tolerance with no joint at a limit (measured: 1.3 mm, 2 mrad at the
+/// PC case's first pivot step, refused). A hand 3 mm off its goal is within a third of the
+/// gripper's 1 cm capture and below the servos' own 5 mm tracking error (see `reach`), so such a
+/// goal is executable; the online IK keeps tracking it from there.
+const REACH_CHECK_TOLERANCE: (f64, f64) = (0.003, 0.02);
 
 /// Settings of the whole loop. `Default` gives hrpsys-base-like values at a 1 ms period.
 #[derive(Clone, Debug)]
@@ -67,6 +75,14 @@ pub struct ControllerConfig {
     pub motion_error: MotionErrorParams,
     /// Horizontal offset of the ZMP reference from the midpoint of the soles, m.
     pub zmp_offset_m: Vector2<f64>,
+    /// How long after a [`Controller::set_target_force`] request its ramp starts, s
+    /// (`0 <= lead <= preview.window_s`). Preview control must see a planned force, and so the
+    /// CoM shift of eq. (28), before it begins. Its preview gains decay fast: with the default
+    /// Q, R and `z_c`, 97.2% of their summed magnitude over the 1.6 s window lies in the first
+    /// 1.0 s (88% in the first 0.6 s; computed from the DARE solution). A 1.0 s lead therefore
+    /// loses almost nothing against waiting the whole window, and saves 0.6 s on every force
+    /// change (about 4 s of a pivot mission's seven).
+    pub force_ramp_lead_s: f64,
 }
 
 impl Default for ControllerConfig {
@@ -80,6 +96,7 @@ impl Default for ControllerConfig {
             ik: IkConfig::hrp2(),
             motion_error: MotionErrorParams::default(),
             zmp_offset_m: Vector2::zeros(),
+            force_ramp_lead_s: 1.0,
         }
     }
 }
@@ -195,6 +212,13 @@ impl Controller {
         }
         config.impedance.dt_s = config.dt_s;
         config.preview.dt_s = config.dt_s;
+        if !(config.force_ramp_lead_s >= 0.0 && config.force_ramp_lead_s <= config.preview.window_s)
+        {
+            return Err(ControlError::BadConfig(format!(
+                "force_ramp_lead_s {} s: expected 0 <= lead <= the preview window ({} s)",
+                config.force_ramp_lead_s, config.preview.window_s
+            )));
+        }
         let id = |name: &str| model.frame_id(name).map_err(ControlError::Model);
         let frames = Frames {
             grasp: [id(GRASP_FRAMES[0])?, id(GRASP_FRAMES[1])?],
@@ -356,8 +380,8 @@ impl Controller {
     }
 
     /// Sets a hand's target wrench `f_trg` (world frame; the object's wrench on the hand),
-    /// reached along a minimum-jerk ramp over `ramp_s` seconds (0: at once) that starts one
-    /// preview window (1.6 s by default) after the request.
+    /// reached along a minimum-jerk ramp over `ramp_s` seconds (0: at once) that starts
+    /// [`ControllerConfig::force_ramp_lead_s`] (1.0 s by default) after the request.
     ///
     /// Eq. (28) moves the CoM target with `f_trg`, and the cart-table ZMP answers a CoM
     /// acceleration `a` by moving `z_c a / g` the other way. The ramp is planned, so preview
@@ -404,13 +428,13 @@ impl Controller {
                     .map_err(|e| ControlError::BadRequest(format!("{e:?}")))?;
             }
         } else {
-            // The ramp starts one preview window from now, so that preview control sees the
-            // whole plan before it begins (a plan that appears already under way asks the
-            // cart-table for a CoM acceleration burst: measured, 4 m/s^2 and the ZMP on the heel).
+            // The ramp starts a lead from now, so that preview control sees the plan before it
+            // begins (a plan that appears already under way asks the cart-table for a CoM
+            // acceleration burst: measured, 4 m/s^2 and the ZMP on the heel).
             self.force_ramp[i] = Some(ForceRamp {
                 from: self.state.target_wrench[i],
                 to: target,
-                start_s: self.state.time_s + self.config.preview.window_s,
+                start_s: self.state.time_s + self.config.force_ramp_lead_s,
                 duration_s: ramp_s,
             });
         }
@@ -564,17 +588,25 @@ impl Controller {
         }
         // Reachability, not speed: a coarse 20 ms step lets joints travel v_max * 0.02 per
         // iteration, so 1000 iterations cover any joint's whole range (<= 4.9 rad at >= 2.2 rad/s).
-        run.ik
+        let (tol_lin, tol_ang) = REACH_CHECK_TOLERANCE;
+        let tol_chest = run.ik.config().max_chest_tilt_rad.max(tol_ang);
+        match run
+            .ik
             .preview(&targets, REACH_CHECK_DT_S, REACH_CHECK_ITERATIONS)
-            .map(|_| ())
-            .map_err(|e| ControlError::OutOfReach {
-                side: if goals[0].is_some() {
-                    Side::Left
-                } else {
-                    Side::Right
-                },
-                detail: format!("{e:?}"),
-            })
+        {
+            Err(IkError::Unreachable { report }) if report.within(tol_lin, tol_ang, tol_chest) => {
+                Ok(())
+            }
+            r => r.map(|_| ()),
+        }
+        .map_err(|e| ControlError::OutOfReach {
+            side: if goals[0].is_some() {
+                Side::Left
+            } else {
+                Side::Right
+            },
+            detail: format!("{e:?}"),
+        })
     }
 
     fn ik_targets(&self, run: &Running) -> IkTargets {
