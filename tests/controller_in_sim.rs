@@ -247,3 +247,20 @@ fn a_force_beyond_the_eq_25_limit_is_refused_not_clipped() {
         .set_target_force(Side::Right, under, 1.0)
         .expect("within the limit");
 }
+
+#[test]
+fn a_force_ramp_lead_longer_than_the_preview_window_is_refused() {
+    let root = workspace();
+    let model =
+        Arc::new(RobotModel::from_urdf_file(root.join("robots/hrp2/hrp2.urdf")).expect("urdf"));
+    let config = ControllerConfig {
+        force_ramp_lead_s: 2.0,
+        ..ControllerConfig::default()
+    };
+    let err = Controller::new(model, config).err().expect("refused");
+    assert!(
+        err.to_string()
+            .contains("force_ramp_lead_s 2 s: expected 0 <= lead <= the preview window (1.6 s)"),
+        "{err}"
+    );
+}

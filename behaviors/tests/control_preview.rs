@@ -169,3 +169,26 @@ fn a_short_reference_holds_its_last_sample() {
         r.rotate_left(1);
     }
 }
+
+/// `ControllerConfig::force_ramp_lead_s` starts a planned force ramp 1.0 s after its request,
+/// not a whole 1.6 s window: the preview gains beyond 1.0 s carry under 3% of their summed
+/// magnitude, so preview control has seen almost all of what matters before the ramp begins.
+#[test]
+fn preview_gains_beyond_the_force_ramp_lead_are_negligible() {
+    let lead_s = haul_behaviors::control::controller::ControllerConfig::default().force_ramp_lead_s;
+    for dt in [0.001, 0.005] {
+        let params = PreviewParams {
+            dt_s: dt,
+            ..PreviewParams::default()
+        };
+        let g = PreviewGains::compute(&params).unwrap();
+        let total: f64 = g.preview.iter().map(|f| f.abs()).sum();
+        let skip = (lead_s / dt).round() as usize;
+        let beyond: f64 = g.preview.iter().skip(skip).map(|f| f.abs()).sum();
+        println!(
+            "dt {dt} s: {:.2}% of |f_j| beyond {lead_s} s",
+            100.0 * beyond / total
+        );
+        assert!(beyond / total < 0.03, "{:.3}", beyond / total);
+    }
+}
