@@ -185,19 +185,19 @@ fn a_weight_added_mid_carry_raises_the_target_force() {
 
 #[test]
 fn eight_kg_added_to_the_cupboard_mid_pivot_raises_the_target_force_and_the_pivot_completes() {
-    // trees/carry.yaml pivots the 20.2 kg cupboard in 2.7 s cycles from 24.6 s (cycle k from
-    // 24.6 + 2.72 (k - 1) s); 8 kg appear at 29.8 s, as the second cycle sets it down, on its
+    // trees/carry.yaml pivots the 20.2 kg cupboard in 2.7 s cycles from 22.64 s (cycle k from
+    // 22.64 + 2.72 (k - 1) s); 8 kg appear at 27.8 s, as the second cycle sets it down, on its
     // centre line 0.9 m up: next to its own CoM (0.908 m), so the CoM stays put and statics
     // scale every hand force by the total mass, 28.2 / 20.2 = 1.40. The same run without the
     // weight is the control: the pivot's own phases and slips move its target force from
-    // cycle to cycle (26.8-38.1 N over cycles 2-6, measured), so the ratio is taken over the
+    // cycle to cycle (26.8-38.2 N over cycles 2-6, measured), so the ratio is taken over the
     // same three cycles (4-6) of both runs, which starts 3 s (three estimator time constants)
-    // after the weight. Measured 1.33 (per cycle 1.15-1.55, the two runs' pivots diverge);
+    // after the weight. Measured 1.32 (per cycle 1.16-1.55, the two runs' pivots diverge);
     // asserted within 0.1 of the statics.
     let object = disturbed(
         "cupboard",
         "mass8",
-        "    - add_mass: { at_s: 29.8, mass_kg: 8.0, point_m: [0.0, 0.0, 0.9] }\n",
+        "    - add_mass: { at_s: 27.8, mass_kg: 8.0, point_m: [0.0, 0.0, 0.9] }\n",
     );
     let tree = root().join("trees/carry.yaml");
     let (_, plain, _) = run_recording(&tree, &root().join("objects/cupboard.yaml"), 120.0);
@@ -208,12 +208,12 @@ fn eight_kg_added_to_the_cupboard_mid_pivot_raises_the_target_force_and_the_pivo
         "the pivot completes with 8 kg added"
     );
     assert!(d[0] >= 0.10, "pivoted {:.3} m", d[0]);
-    let before = mean_between(&loaded, 27.4, 29.8);
-    let ratio = mean_between(&loaded, 32.8, 40.9) / mean_between(&plain, 32.8, 40.9);
+    let before = mean_between(&loaded, 25.4, 27.8);
+    let ratio = mean_between(&loaded, 30.8, 38.9) / mean_between(&plain, 30.8, 38.9);
     let per_cycle = |s: &[(f64, f64)]| -> String {
         (2..=6)
             .map(|k| {
-                let t0 = 24.6 + 2.72 * (k - 1) as f64;
+                let t0 = 22.64 + 2.72 * (k - 1) as f64;
                 format!("{:.1}", mean_between(s, t0, t0 + 2.72))
             })
             .collect::<Vec<_>>()

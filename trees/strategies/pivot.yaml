@@ -28,11 +28,12 @@
 # (4.3 cm on the speaker cabinet at 0.85 m with the 0.05 rad used before; 2.6 cm now), and the
 # first cycle beyond the hands' reach is refused.
 #
-# Speed: 0.1 rad/s for the tip and the rolls, 0.18 rad/s for the turns, a 2.7 s cycle. Slower
-# cycles did not pivot reliably further. Measured for the speaker cabinet, cupboard, bookshelf
-# and PC case: 0.111, 0.164, 0.135, 0.130 m at these durations; 0.121, 0.187, 0.135, 0.129 m at
-# 4/3 of them; 0.119, 0.157, 0.078, 0.131 m at 8/3 of them (the durations used before). The
-# mission's wall time is mostly simulated time (README, Performance).
+# Speed: 0.1 rad/s for the tip and the rolls, 0.18 rad/s for the turns, a 2.7 s cycle, chosen
+# for the mission's wall time, which is mostly simulated time (README, Performance). Measured
+# for the speaker cabinet, cupboard, bookshelf and PC case: 0.112, 0.164, 0.135, 0.130 m at
+# these durations; 0.121, 0.194, 0.160, 0.129 m at 4/3 of them (and 1.2-1.8 s more wall time);
+# 0.119, 0.198, 0.079, 0.131 m at 8/3 of them (the durations used before). Slower is mostly a
+# little further, but not always, and the outcomes move by centimetres with small changes.
 #
 # Each cycle is planned from where the hands say the object is (execute_strategy), and
 # `keep_heading` lets the last turn of a cycle take back the heading lost so far. The robot

@@ -81,7 +81,7 @@ pub struct ControllerConfig {
     /// Q, R and `z_c`, 97.2% of their summed magnitude over the 1.6 s window lies in the first
     /// 1.0 s (88% in the first 0.6 s; computed from the DARE solution). A 1.0 s lead therefore
     /// loses almost nothing against waiting the whole window, and saves 0.6 s on every force
-    /// change (about 4 s of a pivot mission's seven).
+    /// change (a pivot mission makes about seven).
     pub force_ramp_lead_s: f64,
 }
 
@@ -381,7 +381,8 @@ impl Controller {
 
     /// Sets a hand's target wrench `f_trg` (world frame; the object's wrench on the hand),
     /// reached along a minimum-jerk ramp over `ramp_s` seconds (0: at once) that starts
-    /// [`ControllerConfig::force_ramp_lead_s`] (1.0 s by default) after the request.
+    /// [`ControllerConfig::force_ramp_lead_s`] (1.0 s by default) after the request. A target
+    /// equal to the one held (within 1e-9 N, N·m) is set at once: there is nothing to ramp.
     ///
     /// Eq. (28) moves the CoM target with `f_trg`, and the cart-table ZMP answers a CoM
     /// acceleration `a` by moving `z_c a / g` the other way. The ramp is planned, so preview
@@ -420,7 +421,12 @@ impl Controller {
                 });
             }
         }
-        if ramp_s == 0.0 {
+        // A ramp to the target already held is no ramp: it would only wait out the lead and the
+        // ramp for nothing (a `release` after a probe's unload waited 2 s so).
+        let current = self.state.target_wrench[i];
+        let unchanged = (current.force - target.force).norm() < 1e-9
+            && (current.torque - target.torque).norm() < 1e-9;
+        if ramp_s == 0.0 || unchanged {
             self.state.target_wrench[i] = target;
             self.force_ramp[i] = None;
             if let Some((est, _)) = &mut self.estimator[i] {
@@ -599,13 +605,24 @@ impl Controller {
             }
             r => r.map(|_| ()),
         }
-        .map_err(|e| ControlError::OutOfReach {
-            side: if goals[0].is_some() {
+        .map_err(|e| {
+            // Name the hand furthest from its goal, m + rad as the IK weighs it (a hand without
+            // a goal cannot be it).
+            let off = |i: usize| match &e {
+                IkError::Unreachable { report } if goals[i].is_some() => {
+                    report.hands[i].map_or(0.0, |(lin, ang)| lin + ang)
+                }
+                _ => 0.0,
+            };
+            let side = if goals[0].is_some() && (goals[1].is_none() || off(0) >= off(1)) {
                 Side::Left
             } else {
                 Side::Right
-            },
-            detail: format!("{e:?}"),
+            };
+            ControlError::OutOfReach {
+                side,
+                detail: format!("{e:?}"),
+            }
         })
     }
 
