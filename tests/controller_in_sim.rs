@@ -264,3 +264,32 @@ fn a_force_ramp_lead_longer_than_the_preview_window_is_refused() {
         "{err}"
     );
 }
+
+#[test]
+fn a_ramp_to_the_target_already_held_is_no_ramp_but_a_change_waits_the_lead() {
+    let mut run = start(false, true);
+    run.run(0.2, |_| {});
+    // At rest the target is zero: asking for zero again is settled at once.
+    run.ctl
+        .set_target_force(Side::Left, Wrench::default(), 1.0)
+        .expect("zero target");
+    assert!(run.ctl.force_settled(Side::Left));
+    // A real change starts force_ramp_lead_s (1.0 s) later and takes its 1.0 s ramp.
+    let small = Wrench {
+        force: Vector3::new(0.0, 0.0, -2.0),
+        torque: Vector3::zeros(),
+    };
+    run.ctl
+        .set_target_force(Side::Left, small, 1.0)
+        .expect("small target");
+    assert!(!run.ctl.force_settled(Side::Left));
+    run.run(0.9, |_| {});
+    assert_eq!(
+        run.ctl.state().target_wrench[0].force.z,
+        0.0,
+        "before the lead"
+    );
+    run.run(1.2, |_| {});
+    assert!(run.ctl.force_settled(Side::Left), "after lead + ramp");
+    assert!((run.ctl.state().target_wrench[0].force.z + 2.0).abs() < 1e-9);
+}
