@@ -246,7 +246,7 @@ impl Grip {
             doc: if close {
                 "Closes both grippers; a hand that does not catch at once moves on towards the other (approach_m, 1 cm/s) until it catches or presses the face with 8 N. Succeeds 0.5 s after both report holding, fails if they do not within 1 s after the approach."
             } else {
-                "Re-holds the hands where they are at the default impedance, ramps their target forces to zero (over 1 s, starting 1 s after the request), lets them give way until each feels under 3 N (at most 1 s), then opens both grippers; succeeds when neither holds, fails 1 s after opening if one still does."
+                "Re-holds the hands where they are at the default impedance, ramps their target forces to zero (over 1 s, starting 1 s after the request; at once if already zero), lets them give way until each feels under 3 N (at most 1 s), then opens both grippers; succeeds when neither holds, fails 1 s after opening if one still does."
             },
             kind: LeafKind::Action,
             ports: if close {

@@ -614,10 +614,10 @@ impl Controller {
                 }
                 _ => 0.0,
             };
-            let side = if goals[0].is_some() && (goals[1].is_none() || off(0) >= off(1)) {
-                Side::Left
-            } else {
+            let side = if goals[0].is_none() || off(1) > off(0) {
                 Side::Right
+            } else {
+                Side::Left
             };
             ControlError::OutOfReach {
                 side,
