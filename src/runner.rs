@@ -32,6 +32,9 @@ pub struct Outcome {
     pub fell: bool,
     /// The main-tree blackboard key `strategy`, if the tree set it to a string.
     pub strategy: Option<String>,
+    /// The main tree's blackboard at the end of the run: every key that holds a value, as
+    /// JSON (see `docs/trace-format.md` for the value forms). Subtree-private keys are left out.
+    pub blackboard: Map<String, Json>,
     /// The world's extra summary fields.
     pub extra: Map<String, Json>,
 }
@@ -100,6 +103,11 @@ pub fn run<C>(
         Some(Value::Str(s)) => Some(s.to_string()),
         _ => None,
     };
+    let blackboard = tree
+        .blackboard()
+        .main_entries()
+        .map(|(k, v)| (k.to_string(), v.to_json()))
+        .collect();
     Ok(Outcome {
         status: if status == Status::Success {
             Status::Success
@@ -111,6 +119,7 @@ pub fn run<C>(
         ticks: tree.tick_count(),
         fell: world.fell(),
         strategy,
+        blackboard,
         extra,
     })
 }
@@ -152,7 +161,7 @@ fn write_spo_events(
 
 impl Outcome {
     /// The JSON summary (`status`, `strategy`, `sim_time_s`, `wall_time_s`, `ticks`, `fell`,
-    /// `reason`, then the world's fields).
+    /// `reason`, `blackboard`, then the world's fields).
     pub fn to_json(&self, wall_time_s: f64) -> Json {
         let mut m = Map::new();
         m.insert(
@@ -172,6 +181,7 @@ impl Outcome {
         m.insert("ticks".into(), json!(self.ticks));
         m.insert("fell".into(), json!(self.fell));
         m.insert("reason".into(), json!(self.reason));
+        m.insert("blackboard".into(), Json::Object(self.blackboard.clone()));
         for (k, v) in &self.extra {
             m.entry(k.clone()).or_insert_with(|| v.clone());
         }

@@ -164,3 +164,40 @@ fn every_corpus_tree_exits_2_with_a_located_error_and_no_panic() {
     }
     assert!(n >= 30);
 }
+
+/// Issue 17: the `--json` summary's `blackboard` holds every main-tree key with a value, typed
+/// as JSON; a subtree output remapped to the main tree appears under the main key; the
+/// subtree's private key and a key never written are absent.
+#[test]
+fn json_summary_reports_the_final_main_blackboard() {
+    let o = bt_run(&["tests/trees/blackboard_outputs.yaml", "--json"]);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "stderr: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let j: serde_json::Value = serde_json::from_str(&last_line(&o)).expect("summary is JSON");
+    let bb = j["blackboard"]
+        .as_object()
+        .expect("blackboard is an object");
+    let expected = serde_json::json!({
+        "attempts": 3,
+        "home": {"xyz": [0.5, -0.25, 0.0], "rpy": [0.0, 0.0, 1.5]},
+        "label": "carried",
+        "ratio": 0.25,
+        "counted": 7,
+        "done": true,
+    });
+    assert_eq!(serde_json::Value::Object(bb.clone()), expected);
+    for absent in ["scratch", "result", "never"] {
+        assert!(
+            !bb.contains_key(absent),
+            "`{absent}` must not appear: {bb:?}"
+        );
+    }
+    assert!(
+        bb.keys().all(|k| !k.contains('/')),
+        "no scoped subtree key: {bb:?}"
+    );
+}

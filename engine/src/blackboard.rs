@@ -95,6 +95,17 @@ impl Blackboard {
         Ok(())
     }
 
+    /// The main tree's own keys that hold a value, as `(name, value)` in creation order: the
+    /// keys a run's results live in (`bt-run --json`'s `blackboard`). Keys private to a subtree
+    /// instance (scoped `path/of/subtree/key`) are left out; a subtree port remapped to a main
+    /// key shares that key's slot, so its writes are here. A key never written (or unset) is
+    /// absent.
+    pub fn main_entries(&self) -> impl Iterator<Item = (&str, &Value)> {
+        self.entries()
+            .filter(|(n, _)| !n.contains('/'))
+            .filter_map(|(n, v)| v.map(|v| (n, v)))
+    }
+
     /// All slots as `(name, value)`, in creation order (for summaries and tests).
     pub fn entries(&self) -> impl Iterator<Item = (&str, Option<&Value>)> {
         self.names
