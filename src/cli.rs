@@ -75,9 +75,14 @@ pub struct Args {
     /// Simulation-time cap, s: the tree is halted and the run fails past it.
     #[arg(long, value_name = "SECONDS", default_value_t = 300.0)]
     pub max_time: f64,
-    /// Seed for the simulator's randomness (disturbances, noise).
+    /// Seed for the simulator's randomness: the sensor noise and biases of --noise.
     #[arg(long, value_name = "N", default_value_t = 0)]
     pub seed: u64,
+    /// Simulate the sensors with HRP-2-class noise and per-run biases drawn from --seed
+    /// (wrist F/T σ 0.3 N, bias up to ±1 N; sole F/T σ 2 N; gyro, accelerometer, encoders:
+    /// see ../shared/hrp2/FACTS.md). Without it every sensor is exact. Needs --object.
+    #[arg(long)]
+    pub noise: bool,
 }
 
 fn bad_input(msg: impl std::fmt::Display) -> ExitCode {
@@ -135,6 +140,9 @@ pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
     if args.dot {
         print!("{}", tree.to_dot());
         return ExitCode::SUCCESS;
+    }
+    if args.noise && args.object.is_none() {
+        return bad_input("--noise needs --object: only the simulator has sensors to make noisy");
     }
     if let Some(dir) = &args.plot {
         if args.object.is_none() {
@@ -232,6 +240,7 @@ pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
                     .map_or(serde_json::Value::Null, |o| serde_json::json!(o)),
             );
             m.insert("seed".into(), serde_json::json!(args.seed));
+            m.insert("noise".into(), serde_json::json!(args.noise));
             if let Some(p) = &plots {
                 let names: Vec<String> = p.iter().map(|f| f.display().to_string()).collect();
                 m.insert("plots".into(), serde_json::json!(names));

@@ -8,6 +8,7 @@
 //!   controllers use (the only place that sees both `haul-sim` and `haul-behaviors`).
 //! - [`sim_world`]: that simulated robot, its controller and the robot leaves as a world for
 //!   the runner (`bt-run --object`).
+//! - [`sweep`]: the `sweep` tool, decisions on random objects judged by statics.
 
 #![warn(missing_docs)]
 
@@ -16,6 +17,7 @@ pub mod plot;
 pub mod runner;
 pub mod sim_robot;
 pub mod sim_world;
+pub mod sweep;
 pub mod world;
 
 pub use runner::{Outcome, RunOptions, run};

@@ -34,12 +34,23 @@ use crate::world::{World, WorldHook};
 #[derive(Clone, Debug)]
 pub struct SimHook {
     root: PathBuf,
+    noise: bool,
 }
 
 impl SimHook {
-    /// A hook for the checkout at `root`.
+    /// A hook for the checkout at `root`, with exact sensors.
     pub fn new(root: impl Into<PathBuf>) -> Self {
-        SimHook { root: root.into() }
+        SimHook {
+            root: root.into(),
+            noise: false,
+        }
+    }
+
+    /// With `on`, every world it builds has HRP-2-class sensor noise and biases drawn from the
+    /// run's seed ([`haul_sim::SensorNoise::hrp2_class`]; `bt-run --noise`).
+    pub fn with_noise(mut self, on: bool) -> Self {
+        self.noise = on;
+        self
     }
 }
 
@@ -72,9 +83,14 @@ pub const LIFT_EVENT_FLOOR_FRACTION: f64 = 0.01;
 /// risen only a few tenths of a millimetre at the verdict (measured: 0.18 mm on the garbage box)
 /// and the force criterion above comes first; this one covers a lift that jumps.
 pub const LIFT_EVENT_M: f64 = 0.001;
-/// Tilt onset: the object's z axis turned more than 0.002 rad from its direction at the probe
-/// start (0.1°: at the catalog's grasp heights of 0.65-1.0 m, 1.3-2 mm of hand motion, a tenth
-/// of the eq. (20) threshold θ_h,th).
+/// Tilt onset: the object tipped *forward* (its z axis turned towards +x, the push direction of
+/// the tilt/slide probe, as β of eq. 16) more than 0.002 rad beyond the least forward pitch it
+/// had since the probe start (0.1°: at the catalog's grasp heights of 0.65-1.0 m, 1.3-2 mm of hand
+/// motion, a tenth of the eq. (20) threshold θ_h,th). Signed and from the running minimum, so
+/// that an object an earlier probe had tipped, settling back while this one starts, is not a
+/// tilt, and its tilt by this probe counts from where it had settled
+/// (issue 12: the leaving-floor pull had tipped objects, and their settling counted as the
+/// tilt, 3-4 s before the push tipped them).
 pub const TILT_EVENT_RAD: f64 = 0.002;
 /// Slide onset: the object frame's origin (the centre of its footprint) moved more than 0.5 mm
 /// horizontally while the tilt stayed under [`TILT_EVENT_RAD`]. A pure tilt about a bottom edge
@@ -100,6 +116,12 @@ pub struct ObjectSample {
 }
 
 impl ObjectSample {
+    /// The object's pitch towards +x (the robot's forward at the start), rad: positive when its
+    /// top leans away from the robot, the sign of β (eq. 16).
+    pub fn forward_pitch_rad(&self) -> f64 {
+        self.up.x.atan2(self.up.z)
+    }
+
     fn from_truth(time_s: f64, o: &ObjectTruth) -> Self {
         ObjectSample {
             time_s,
@@ -143,9 +165,10 @@ impl PhysicalEvent {
         }
     }
 
-    /// Whether `s` shows this event relative to `s0`, the sample at the probe start.
-    fn seen(self, s0: &ObjectSample, s: &ObjectSample) -> bool {
-        let tilt_rad = s0.up.angle(&s.up);
+    /// Whether `s` shows this event relative to `s0`, the sample at the probe start, given the
+    /// least forward pitch since then, `min_pitch_rad` (see [`TILT_EVENT_RAD`]).
+    fn seen(self, s0: &ObjectSample, s: &ObjectSample, min_pitch_rad: f64) -> bool {
+        let tilt_rad = s.forward_pitch_rad() - min_pitch_rad;
         match self {
             PhysicalEvent::Lift => {
                 s.floor_normal_force_n < LIFT_EVENT_FLOOR_FRACTION * s0.floor_normal_force_n
@@ -210,10 +233,14 @@ pub fn spo_latencies(verdicts: &[VerdictRecord], samples: &[ObjectSample]) -> Ve
                 // 1 ms period, the start a multiple of the 10 ms tick).
                 let from = samples.partition_point(|s| s.time_s < v.start_s - 1e-9);
                 let s0 = samples.get(from)?;
+                let mut min_pitch_rad = f64::INFINITY;
                 samples[from..]
                     .iter()
                     .take_while(|s| s.time_s < end_s - 1e-9)
-                    .find(|s| e.seen(s0, s))
+                    .find(|s| {
+                        min_pitch_rad = min_pitch_rad.min(s.forward_pitch_rad());
+                        e.seen(s0, s, min_pitch_rad)
+                    })
                     .map(|s| s.time_s)
             });
             SpoLatency {
@@ -235,7 +262,7 @@ fn object_source(object: &str) -> ObjectSource {
     }
 }
 
-fn build(root: &Path, object: &str, seed: u64) -> Result<SimWorld, String> {
+fn build(root: &Path, object: &str, seed: u64, noise: bool) -> Result<SimWorld, String> {
     let urdf = root.join("robots/hrp2/hrp2.urdf");
     if !urdf.is_file() {
         return Err(format!(
@@ -246,6 +273,9 @@ fn build(root: &Path, object: &str, seed: u64) -> Result<SimWorld, String> {
     let mut config = WorldConfig::for_workspace(root);
     config.object = Some(object_source(object));
     config.seed = seed;
+    if noise {
+        config.noise = haul_sim::SensorNoise::hrp2_class(seed);
+    }
     let robot = SimRobot::new(SimWorldState::new(config).map_err(|e| e.to_string())?);
     let model = Arc::new(RobotModel::from_urdf_file(&urdf).map_err(|e| format!("{e:?}"))?);
     if model.joint_names() != robot.joint_names() {
@@ -305,7 +335,7 @@ impl WorldHook for SimHook {
         let Some(object) = object else {
             return Err("robot trees need --object NAME|PATH (see objects/)".into());
         };
-        Ok(Box::new(build(&self.root, object, seed)?))
+        Ok(Box::new(build(&self.root, object, seed, self.noise)?))
     }
 }
 

@@ -375,6 +375,39 @@ fn the_latency_is_measured_from_the_first_sample_past_the_threshold() {
     assert_eq!((SLIDE_EVENT_M, TILT_EVENT_RAD), (0.0005, 0.002));
 }
 
+/// Issue 12: an object the leaving-floor pull had tipped forward settles back while the
+/// tilt/slide probe starts; that is no tilt. Its tilt counts from where it settled: pushed from
+/// 3 s at 0.01 rad/s, it is 2 mrad past its settled pitch at 3.2 s.
+#[test]
+fn an_object_settling_back_after_a_probe_tipped_it_is_not_a_tilt() {
+    // Tipped 4 mrad at the probe start (0.5 s), upright again by 1.5 s, then pushed over.
+    let pitch = |t: f64| {
+        if t < 1.5 {
+            0.004 * (1.5 - t)
+        } else {
+            0.01 * (t - 3.0).max(0.0)
+        }
+    };
+    let s = track(0.0, 4.0, |t| sample(t, 0.0, pitch(t), 0.0, 100.0));
+    let l = spo_latencies(&[verdict("tilt", 0.5, 3.3)], &s);
+    let e = l[0].event_s.expect("tilt seen");
+    assert!(e > 3.2 - 1e-9 && e <= 3.201 + 1e-9, "{e}");
+    // Settling alone (no push) is neither a tilt nor a slide.
+    let settle = track(0.0, 2.0, |t| {
+        sample(t, 0.0, 0.004 * (1.5 - t).max(0.0), 0.0, 100.0)
+    });
+    assert_eq!(
+        spo_latencies(&[verdict("tilt", 0.0, 1.9)], &settle)[0].event_s,
+        None
+    );
+    // A backward tilt is not the forward tilt a push makes.
+    let back = track(0.0, 2.0, |t| sample(t, 0.0, -0.01 * t, 0.0, 100.0));
+    assert_eq!(
+        spo_latencies(&[verdict("tilt", 0.0, 1.9)], &back)[0].event_s,
+        None
+    );
+}
+
 #[test]
 fn lift_is_the_floor_letting_go_and_still_has_no_event() {
     // The floor reaction falls from 10 N at 1 N/s from t = 1 s: under 1 % (0.1 N) after 10.9 s.

@@ -74,6 +74,14 @@ impl World {
             w.force_n = rng.apply3(w.force_n, &nz.force_n);
             w.torque_nm = rng.apply3(w.torque_nm, &nz.torque_nm);
         }
+        for w in s.wrist.iter_mut() {
+            w.force_n = rng.apply3(w.force_n, &nz.wrist_force_n);
+            w.torque_nm = rng.apply3(w.torque_nm, &nz.wrist_torque_nm);
+        }
+        for w in s.ankle.iter_mut() {
+            w.force_n = rng.apply3(w.force_n, &nz.ankle_force_n);
+            w.torque_nm = rng.apply3(w.torque_nm, &nz.ankle_torque_nm);
+        }
         s.imu.gyro_rad_s = rng.apply3(s.imu.gyro_rad_s, &nz.gyro_rad_s);
         s.imu.accel_m_s2 = rng.apply3(s.imu.accel_m_s2, &nz.accel_m_s2);
         if !nz.orientation_rad.is_off() {

@@ -39,7 +39,7 @@ pub use grasp::GraspConfig;
 pub use io::{
     FloorContact, GripCommand, GroundTruth, ImuReading, JointTargets, ObjectTruth, Sensors, Wrench,
 };
-pub use noise::{ChannelNoise, SensorNoise};
+pub use noise::{ChannelNoise, Rng, SensorNoise};
 pub use objects::{ObjectKinematics, ObjectSpec, Strategy};
 pub use robot::{RobotModel, ServoGains};
 pub use world::World;

@@ -29,16 +29,58 @@ pub struct SensorNoise {
     pub joint_q_rad: ChannelNoise,
     /// Joint velocity, rad/s.
     pub joint_dq_rad_s: ChannelNoise,
-    /// Force of each F/T sensor, N, per axis.
+    /// Force of each F/T sensor, N, per axis (wrists and ankles; see also the per-kind
+    /// channels below, applied after this one).
     pub force_n: ChannelNoise,
     /// Torque of each F/T sensor, N*m, per axis.
     pub torque_nm: ChannelNoise,
+    /// Extra force noise of the wrist F/T sensors, N, per axis.
+    pub wrist_force_n: ChannelNoise,
+    /// Extra torque noise of the wrist F/T sensors, N*m, per axis.
+    pub wrist_torque_nm: ChannelNoise,
+    /// Extra force noise of the ankle (sole) F/T sensors, N, per axis.
+    pub ankle_force_n: ChannelNoise,
+    /// Extra torque noise of the ankle (sole) F/T sensors, N*m, per axis.
+    pub ankle_torque_nm: ChannelNoise,
     /// IMU gyro, rad/s, per axis.
     pub gyro_rad_s: ChannelNoise,
     /// IMU accelerometer, m/s^2, per axis.
     pub accel_m_s2: ChannelNoise,
     /// IMU orientation, rad: a small rotation about a random-direction axis of this size.
     pub orientation_rad: ChannelNoise,
+}
+
+impl SensorNoise {
+    /// Sensor noise of HRP-2's class, for `--noise` (`../shared/hrp2/FACTS.md`, "Sensor noise
+    /// for simulation": modelling assumptions typical of strain-gauge F/T sensors and
+    /// tactical-grade IMUs, not HRP-2 datasheet values). White noise: wrist force σ 0.3 N and
+    /// torque σ 0.01 N·m, ankle force σ 2 N and torque σ 0.2 N·m, gyro σ 0.002 rad/s,
+    /// accelerometer σ 0.02 m/s², encoders 1e-5 rad (their quantisation as a σ). Biases are
+    /// constant over a run and drawn from `seed`, uniform within the listed bounds: wrist ±1 N,
+    /// ±0.05 N·m; ankle ±5 N, ±0.5 N·m; gyro ±0.001 rad/s; accelerometer ±0.05 m/s². One bias
+    /// per channel kind (every axis of every sensor of that kind shares it: a simplification).
+    pub fn hrp2_class(seed: u64) -> Self {
+        // Its own stream (not the one the readings draw from), so the biases depend on the seed
+        // alone.
+        let mut rng = Rng::new(seed ^ 0xB1A5_B1A5_B1A5_B1A5);
+        let mut ch = |std_dev: f64, bias_bound: f64| ChannelNoise {
+            std_dev,
+            bias: bias_bound * (2.0 * rng.uniform() - 1.0),
+        };
+        SensorNoise {
+            joint_q_rad: ch(1e-5, 0.0),
+            joint_dq_rad_s: ChannelNoise::default(),
+            force_n: ChannelNoise::default(),
+            torque_nm: ChannelNoise::default(),
+            wrist_force_n: ch(0.3, 1.0),
+            wrist_torque_nm: ch(0.01, 0.05),
+            ankle_force_n: ch(2.0, 5.0),
+            ankle_torque_nm: ch(0.2, 0.5),
+            gyro_rad_s: ch(0.002, 0.001),
+            accel_m_s2: ch(0.02, 0.05),
+            orientation_rad: ChannelNoise::default(),
+        }
+    }
 }
 
 /// Deterministic pseudo-random source (SplitMix64 + Box–Muller).

@@ -21,7 +21,10 @@ fn main() -> ExitCode {
     // Robot trees run against the simulator, built from the checkout bt-run is started in;
     // a tree of built-in nodes needs no simulator (and no --object).
     if args.object.is_some() || args.list_nodes {
-        haul::cli::run_args(haul::sim_world::SimHook::new("."), &args)
+        haul::cli::run_args(
+            haul::sim_world::SimHook::new(".").with_noise(args.noise),
+            &args,
+        )
     } else {
         haul::cli::run_args(haul::NoWorld, &args)
     }

@@ -49,6 +49,44 @@ pub struct MissionConfig {
     pub grip_rot_stiffness_nm_rad: f64,
 }
 
+/// The leaving-floor probe's impedance: translation as [`probe_impedance`] with D = 400 N·s/m
+/// (so the hands follow the object up), rotation **stiff** (M, D, K = 5, 200, 2000; ζ = 1).
+///
+/// Why stiff: the hands pull up at a grasp pair `x_g` behind the near face, rarely above the
+/// centre of mass `x_c` (depth d). Free to rotate, the pair lifts one side first: with the CoM
+/// ahead (x_c > x_g) the object tips about its far bottom edge once
+/// `2 f (d − x_g) ≥ m g (d − x_c)`, i.e. at `f = m g (d − x_c) / (2 (d − x_g)) < m g / 2` per
+/// hand, and the reaction saturates at that tipping force, not at the weight (eq. (21) is then
+/// not what the probe tests: issue 12, a 4.7 kg box read "lifted" at 15.1 N per hand). Held
+/// stiffly, each hand adds a restoring moment `K_r θ` (K_r the series stiffness of this
+/// impedance and the grip), so the object turns only by
+/// `θ = (2 f (d − x_g) − m g (d − x_c)) / (2 K_r)` and the floor keeps the rest of the
+/// weight: the reaction follows the command until `2 f = m g`, where the floor lets go
+/// (eq. (21)). Sideways (CoM `e` off the mid-plane) the same holds for roll. The grip
+/// (500 N·m/rad in haul-sim, a property of HRP-2's hand) in series with 2000 gives
+/// K_r = 400 N·m/rad: a 4 kg object with its CoM 0.4 m ahead of the grasp leaves the floor
+/// tilted 0.02 rad, and the tilt before that is the probe's tip observation.
+///
+/// Translational damping 400, not 800: held stiffly, an object the pull starts to tip turns
+/// only as the hands' torque grows, so the hands must rise `(d − x_g)² / K_r` per newton
+/// (0.6-0.8 mm/N), and at 6 N/s that rise costs `D v` of the pull: 3.6 N at D = 800, which
+/// held the 0.91 f_z,th cardboard box's reaction under its weight until the command reached
+/// f_z,th (measured: "still" with 17.2 N per hand). With the rotation held, the ringing that
+/// had asked for 800 (below) is gone; at 400 the lifts near f_z,th are decided 0.16-0.19 s
+/// after the floor lets go (`tests/probe_statics_sim.rs`).
+pub fn lift_probe_impedance() -> ImpedanceParams {
+    let mut p = probe_impedance(400.0);
+    let r = AxisImpedance {
+        mass: 5.0,
+        damping: 200.0,
+        stiffness: 2000.0,
+    };
+    p.axes[3] = r;
+    p.axes[4] = r;
+    p.axes[5] = r;
+    p
+}
+
 /// The probes' hand impedance: compliant, so that the hands follow the object (eq. 16), with
 /// translational damping `damping_n_s_m` (rotation: M, D, K = 5, 50, 5).
 ///
@@ -58,15 +96,16 @@ pub struct MissionConfig {
 /// threshold), and a tipping object is held back by the rotational stiffness. During a probe
 /// the stiffness is nearly zero, so a hand moves at e / D; the small K that remains pulls a
 /// hand back to its reference over D / K ≥ 10 s, so that sensor bias cannot walk it away.
-/// - Tilt/slide push: D = 100 N·s/m, so 1 N over friction slides the object at 0.01 m/s, the
+/// - Tilt/slide push: D = 60 N·s/m, so 0.6 N over friction slides the object at 0.01 m/s, the
 ///   slide-rate threshold (D = 200 made the verdicts come 0.23-0.33 s after the slide onset,
-///   over issue 4's 0.2 s). Against the grasp (k_g = 2e4 N/m, c_g = 300 N·s/m, see haul-sim's
-///   grasp) ζ = (D + c_g) / (2 √(k_g M)) = 400 / 894 = 0.45.
-/// - Leaving-floor pull: D = 800 N·s/m. The test is on force slopes, and with D = 200 the wrist
+///   over issue 4's 0.2 s; at D = 100 slides on casters, μ 0.03-0.04, still came 0.21-0.28 s
+///   after it, issue 12; at 60, 0.17-0.21 s, measured). Against the grasp (k_g = 2e4 N/m, c_g = 300 N·s/m, see haul-sim's
+///   grasp) ζ = (D + c_g) / (2 √(k_g M)) = 360 / 894 = 0.40.
+/// - Leaving-floor pull, with free rotation (before issue 12; now [`lift_probe_impedance`]):
+///   D = 800 N·s/m. The test is on force slopes, and with D = 200 the wrist
 ///   z-force rang by ±0.6 N (measured on the speaker cabinet), which made the 0.15 s slope ratio
 ///   drop below 0.3 at 2.5 N into the ramp ("lifted" on a 14 kg object); at 800 it is smooth
-///   to ±0.1 N. The hands then follow a lifted object up at e / D (mm/s), enough: saturation is
-///   a force test.
+///   to ±0.1 N.
 /// - Rotation: ζ = (D + c_g) / (2 √(k_g M)) = 50 / (2 √(500 · 5)) = 0.5.
 pub fn probe_impedance(damping_n_s_m: f64) -> ImpedanceParams {
     let t = AxisImpedance {
@@ -95,8 +134,8 @@ impl Default for MissionConfig {
             leaving_floor: LeavingFloorConfig::default(),
             // 0.4 rad inward, level: reach measured in `reaching_convention`'s doc.
             hand_convention: reaching_convention(0.4, 0.0),
-            lift_probe_impedance: probe_impedance(800.0),
-            push_probe_impedance: probe_impedance(100.0),
+            lift_probe_impedance: lift_probe_impedance(),
+            push_probe_impedance: probe_impedance(60.0),
             grip_rot_stiffness_nm_rad: 500.0,
         }
     }

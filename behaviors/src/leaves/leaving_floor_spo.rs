@@ -11,6 +11,20 @@
 //! The measured reaction is taken relative to the wrist reading at the start (the grasp's
 //! preload), so the detector sees the reaction the commanded pull produces.
 //!
+//! # Tipping is an observation
+//! The hands hold their orientation stiffly while they pull (`MissionConfig::
+//! lift_probe_impedance`: a pull off the centre of mass tips the object instead of lifting it,
+//! and a tipping object saturates the reaction below its weight). What tipping remains shows in
+//! the hands and their torques. The object's turn is the hands' own turn plus the grip's
+//! deflection under their torque (`MissionConfig::grip_rot_stiffness_nm_rad`, a property of the
+//! hand): pitch, positive forward (the near side rose about the far bottom edge, so the centre
+//! of mass lies *ahead* of the grasp pair; negative: behind), and roll, from the difference of
+//! the hands' rises over their separation plus the grip's roll deflection (left side up: the
+//! centre of mass lies to the *right*). At the verdict a turn past [`TIP_OBSERVATION_RAD`] is
+//! reported on the `tip` port (`ahead`, `behind`, `left`, `right`, or `none`), in the record's
+//! values (`tip_pitch_rad`, `tip_roll_rad`) and in a note. It does not change the verdict: the
+//! verdict is whether the floor let go.
+//!
 //! Either way the verdict is the leaf's output; the tree branches on it. The leaf fails only
 //! when it cannot run (no threshold, a refused request), and says why.
 
@@ -23,6 +37,7 @@ use nalgebra::Vector3;
 
 use crate::leaves::context::MissionContext;
 use crate::leaves::fail;
+use crate::leaves::geometry::hand_pitch_rad;
 use crate::leaves::record::VerdictRecord;
 use crate::robot_io::{Side, Wrench};
 use crate::spo::{LeavingFloorDetector, LeavingFloorOutcome};
@@ -31,11 +46,33 @@ use crate::spo::{LeavingFloorDetector, LeavingFloorOutcome};
 /// target of eq. (28) from jumping, see `Controller::set_target_force`).
 const UNLOAD_RAMP_S: f64 = 1.0;
 
+/// Object turn past which the pull is reported as tipping the object, rad (1 mrad: five times
+/// the 0.2 mrad seen on the 1 kg garbage box, which the pull lifts level; the encoders resolve
+/// 1e-5 rad and --noise's 0.01 N·m of wrist torque noise is 2e-5 rad of grip deflection. A
+/// property of the robot's sensing, not of any object). Measured on the objects of
+/// `tests/objects/`: 9.1 mrad with the CoM 0.08 m ahead of the grasp, −1.6 mrad with it 0.08 m
+/// behind, −3.9 mrad of roll with it 0.08 m to the left.
+pub const TIP_OBSERVATION_RAD: f64 = 0.001;
+
+/// Where the pull says the centre of mass lies relative to the grasp pair, from the object's
+/// turn while pulled (`pitch_rad` forward, `roll_rad` left side up; see the module doc).
+pub fn tip_observation(pitch_rad: f64, roll_rad: f64) -> &'static str {
+    if pitch_rad.abs() >= TIP_OBSERVATION_RAD && pitch_rad.abs() >= roll_rad.abs() {
+        if pitch_rad > 0.0 { "ahead" } else { "behind" }
+    } else if roll_rad.abs() >= TIP_OBSERVATION_RAD {
+        // The left side rose: the weight sits on the right.
+        if roll_rad > 0.0 { "right" } else { "left" }
+    } else {
+        "none"
+    }
+}
+
 /// The leaf.
 pub struct LeavingFloorSpo {
     rate: In<f64>,
     verdict_out: Out<Rc<str>>,
     saturation_out: Out<f64>,
+    tip_out: Out<Rc<str>>,
     run: Option<Run>,
 }
 
@@ -45,6 +82,26 @@ struct Run {
     unloading: bool,
     /// Wrist z-forces at the start (the grasp's own preload), N; the probe works on changes.
     tare_n: [f64; 2],
+    /// Mean hand pitch at the start, rad, and each hand's height, m (the tip observation).
+    pitch0_rad: f64,
+    z0_m: [f64; 2],
+    /// Mean hand torque at the start (world), N·m.
+    torque0_nm: Vector3<f64>,
+}
+
+/// Mean of both hands' measured torques, world, N·m (robot_io sign: on the hand).
+fn mean_torque_nm(m: &MissionContext) -> Vector3<f64> {
+    let w = &m.controller.state().hand_wrench;
+    0.5 * (w[0].torque + w[1].torque)
+}
+
+/// Mean measured hand pitch (as [`hand_pitch_rad`]), rad, and each hand's height, m.
+fn hands_pitch_and_z(m: &MissionContext) -> (f64, [f64; 2], f64) {
+    let p = &m.controller.state().hand_pose;
+    let c = &m.config.hand_convention.hand_in_contact;
+    let pitch = 0.5 * (hand_pitch_rad(&p[0], &c[0]) + hand_pitch_rad(&p[1], &c[1]));
+    let span = (p[0].translation.vector - p[1].translation.vector).norm();
+    (pitch, [p[0].translation.z, p[1].translation.z], span)
 }
 
 impl LeavingFloorSpo {
@@ -69,6 +126,12 @@ impl LeavingFloorSpo {
                     "measured force per hand (mean) at the verdict, N",
                 )
                 .with_default_key("saturation_n"),
+                PortSpec::output(
+                    "tip",
+                    PortType::String,
+                    "where the pull says the centre of mass lies from the grasp: ahead, behind, left, right or none",
+                )
+                .with_default_key("lf_tip"),
             ],
         }
     }
@@ -79,6 +142,7 @@ impl LeavingFloorSpo {
             rate: p.input("rate_n_s")?,
             verdict_out: p.output("verdict")?,
             saturation_out: p.output("saturation_n")?,
+            tip_out: p.output("tip")?,
             run: None,
         }))
     }
@@ -103,6 +167,8 @@ impl LeavingFloorSpo {
             .map_err(|e| e.to_string())?;
         let w = m.controller.state().hand_wrench;
         let tare_n = [w[0].force.z, w[1].force.z];
+        let (pitch0_rad, z0_m, _) = hands_pitch_and_z(m);
+        let torque0_nm = mean_torque_nm(m);
         // No jump when impedance restarts from a zero offset (see tilt_slide_spo).
         m.controller.hold();
         for s in Side::BOTH {
@@ -129,6 +195,9 @@ impl LeavingFloorSpo {
             start_s: now,
             unloading: false,
             tare_n,
+            pitch0_rad,
+            z0_m,
+            torque0_nm,
         });
         Ok(())
     }
@@ -165,6 +234,25 @@ impl LeavingFloorSpo {
             return Ok(Status::Running);
         };
         let sat = 0.5 * (v.measured_n[0] + v.measured_n[1]);
+        let (pitch, z, span) = hands_pitch_and_z(m);
+        let torque = mean_torque_nm(m);
+        let k_grip = m.config.grip_rot_stiffness_nm_rad;
+        // The object turns with the hand plus the grip's deflection under the hands' torque.
+        let tip_pitch_rad = (pitch - run.pitch0_rad) + (torque.y - run.torque0_nm.y) / k_grip;
+        let roll_dz_m = (z[0] - run.z0_m[0]) - (z[1] - run.z0_m[1]);
+        let roll_rad = roll_dz_m / span.max(1e-3) + (torque.x - run.torque0_nm.x) / k_grip;
+        let tip = tip_observation(tip_pitch_rad, roll_rad);
+        if tip != "none" {
+            m.record.note(
+                now,
+                format!(
+                    "leaving_floor_spo: the pull tipped the object ({:.1} mrad forward, {:.1} mrad \
+                     left side up): its centre of mass lies {tip} of the grasp",
+                    tip_pitch_rad * 1e3,
+                    roll_rad * 1e3
+                ),
+            );
+        }
         m.record.verdicts.push(VerdictRecord {
             probe: "leaving_floor".into(),
             verdict: v.verdict.clone(),
@@ -176,6 +264,9 @@ impl LeavingFloorSpo {
                 ("saturation_right_n".into(), v.measured_n[1]),
                 ("command_left_n".into(), v.command_n[0]),
                 ("command_right_n".into(), v.command_n[1]),
+                ("tip_pitch_rad".into(), tip_pitch_rad),
+                ("tip_roll_dz_m".into(), roll_dz_m),
+                ("tip_roll_rad".into(), roll_rad),
             ],
         });
         let verdict: Rc<str> = Rc::from(v.verdict.as_str());
@@ -204,6 +295,8 @@ impl LeavingFloorSpo {
         ctx.write(&self.verdict_out, verdict)
             .map_err(|e| e.to_string())?;
         ctx.write(&self.saturation_out, sat)
+            .map_err(|e| e.to_string())?;
+        ctx.write(&self.tip_out, Rc::from(tip))
             .map_err(|e| e.to_string())?;
         Ok(if self.run.as_ref().is_some_and(|r| r.unloading) {
             Status::Running

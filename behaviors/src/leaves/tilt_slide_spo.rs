@@ -228,6 +228,23 @@ impl TiltSlideSpo {
                 ("theta_h_th_rad".into(), run.thresholds.theta_h_th_rad),
                 ("grasp_height_m".into(), run.thresholds.grasp_height_m),
                 ("by_rate".into(), f64::from(u8::from(v.by_rate))),
+                // The rate test of Table I, as it decided (Fig. 11 draws it): the slopes at
+                // the verdict and their thresholds, ẋ_th = h β̇_th + ẋ_mrg (spo::tilt_slide).
+                ("xdot_m_s".into(), v.xdot_m_s.unwrap_or(f64::NAN)),
+                (
+                    "thetadot_rad_s".into(),
+                    v.thetadot_rad_s.unwrap_or(f64::NAN),
+                ),
+                (
+                    "xdot_th_m_s".into(),
+                    run.thresholds.grasp_height_m * m.config.tilt_slide.betadot_th_rad_s
+                        + m.config.tilt_slide.xdot_mrg_m_s,
+                ),
+                (
+                    "betadot_th_rad_s".into(),
+                    m.config.tilt_slide.betadot_th_rad_s,
+                ),
+                ("rate_window_s".into(), m.config.tilt_slide.window_s),
             ],
         });
         // Hold the hands where they are commanded now (offset included), restart impedance

@@ -13,6 +13,9 @@ pub enum Strategy {
     Push,
     /// Tilts before it slides: eq. (13) is met before eq. (14).
     Pivot,
+    /// None of the three: too heavy to lift, and neither tilts nor slides within the push
+    /// limit (the mission's clean failure, "still everywhere").
+    Still,
 }
 
 /// A box of the object's shape, in the object frame.

@@ -1,0 +1,145 @@
+//! Issue 12: the leaving-floor probe measures leaving the floor, on objects outside the catalog
+//! built for each failure mode seen before (`tests/objects/`, statics in each file's header):
+//!
+//! - the centre of mass **ahead** of the grasp pair: free to turn, the pull tipped the object
+//!   about its far bottom edge at the tipping force and the reaction saturated there ("lifted"
+//!   at 15.1 N per hand on a 4.7 kg box that needs 23.1 N); now "still", tipping observed ahead;
+//! - **behind** and **sideways**: likewise, tipping observed behind and to the left;
+//! - a lift near f_z,th (0.83 and 0.91 of it), once missed because the reaction crept up as the
+//!   ramp flattened; and the cardboard box of the catalog (0.91 f_z,th);
+//! - a low-friction slide (casters, μ 0.03), whose verdict came 0.20-0.26 s late.
+//!
+//! Each runs `trees/decide.yaml` and checks the verdicts against statics (eqs. (13), (14),
+//! (21)), the simulator's ground truth (a "lifted" object left the floor; a "still" one never
+//! rose) and the latency (≤ 0.2 s after the physical event, paper result 6).
+
+mod common;
+
+use common::{bt_run, root};
+use serde_json::Value;
+
+fn decide(object: &str) -> Value {
+    let o = bt_run(&["trees/decide.yaml", "--object", object, "--json"]);
+    let out = String::from_utf8_lossy(&o.stdout);
+    let last = out.lines().last().unwrap_or("");
+    serde_json::from_str(last).unwrap_or_else(|e| {
+        panic!(
+            "{object}: no JSON summary ({e}); stderr: {}",
+            String::from_utf8_lossy(&o.stderr)
+        )
+    })
+}
+
+fn probe<'a>(j: &'a Value, name: &str) -> &'a Value {
+    j["spo"]
+        .as_array()
+        .and_then(|a| a.iter().find(|e| e["probe"] == name))
+        .unwrap_or_else(|| panic!("no {name} verdict in {j}"))
+}
+
+fn value(p: &Value, key: &str) -> f64 {
+    p["values"][key]
+        .as_f64()
+        .unwrap_or_else(|| panic!("no value {key} in {p}"))
+}
+
+/// The tilt/slide latency after its physical event, which must have happened.
+fn latency(p: &Value) -> f64 {
+    p["latency_s"]
+        .as_f64()
+        .unwrap_or_else(|| panic!("no physical event for {p}"))
+}
+
+/// An object too heavy for f_z,th that the pull tips: still, then tilt/slide decides.
+fn check_tipped(file: &str, strategy: &str, tip: &str) {
+    let j = decide(&format!("tests/objects/{file}.yaml"));
+    let lf = probe(&j, "leaving_floor");
+    assert_eq!(lf["verdict"], "still", "{file}: {lf}");
+    // The ground truth: it never left the floor (under 1 mm of its lowest corner).
+    let lift = j["object_max_lift_m"].as_f64().expect("max lift");
+    assert!(lift < 1e-3, "{file}: rose {lift} m");
+    let observed = haul_behaviors::leaves::leaving_floor_spo::tip_observation(
+        value(lf, "tip_pitch_rad"),
+        value(lf, "tip_roll_rad"),
+    );
+    assert_eq!(observed, tip, "{file}: {lf}");
+    assert_eq!(j["strategy"], strategy, "{file}");
+    let ts = probe(&j, "tilt_slide");
+    let l = latency(ts);
+    assert!((0.0..=0.2).contains(&l), "{file}: tilt/slide latency {l} s");
+}
+
+/// A liftable object: lifted, with the floor letting go within 0.2 s before the verdict.
+fn check_lifted(object: &str) {
+    let j = decide(object);
+    let lf = probe(&j, "leaving_floor");
+    assert_eq!(lf["verdict"], "lifted", "{object}: {lf}");
+    assert_eq!(j["strategy"], "lift", "{object}");
+    let l = latency(lf);
+    assert!((0.0..=0.2).contains(&l), "{object}: lift latency {l} s");
+    // The saturation is the weight share: the object's weight over both hands.
+    let sat = value(lf, "saturation_left_n") + value(lf, "saturation_right_n");
+    let mass = mass_kg(object);
+    let mg = mass * 9.81;
+    assert!(
+        (sat - mg).abs() < 0.05 * mg,
+        "{object}: saturation {sat} N against m g = {mg} N"
+    );
+}
+
+fn mass_kg(object: &str) -> f64 {
+    let path = if object.ends_with(".yaml") {
+        root().join(object)
+    } else {
+        root().join(format!("objects/{object}.yaml"))
+    };
+    let text = std::fs::read_to_string(&path).expect("object file");
+    let y: serde_yaml::Value = serde_yaml::from_str(&text).expect("yaml");
+    y["physical"]["mass_kg"].as_f64().expect("mass_kg")
+}
+
+#[test]
+fn a_pull_with_the_centre_of_mass_ahead_tips_and_is_not_read_as_a_lift() {
+    check_tipped("tip_ahead", "pivot", "ahead");
+}
+
+#[test]
+fn a_pull_with_the_centre_of_mass_behind_tips_backwards_and_is_still() {
+    check_tipped("tip_behind", "pivot", "behind");
+}
+
+#[test]
+fn a_pull_with_the_centre_of_mass_to_the_left_rolls_and_is_still() {
+    check_tipped("tip_side", "pivot", "left");
+}
+
+#[test]
+fn a_light_box_with_its_centre_of_mass_far_ahead_is_lifted_at_its_weight() {
+    check_lifted("tests/objects/lift_ahead.yaml");
+}
+
+#[test]
+fn a_lift_at_0_83_of_f_z_th_is_detected() {
+    check_lifted("tests/objects/lift_at_0_85.yaml");
+}
+
+#[test]
+fn a_lift_at_0_91_of_f_z_th_on_a_high_friction_floor_is_detected() {
+    check_lifted("tests/objects/lift_at_0_9.yaml");
+}
+
+#[test]
+fn the_catalog_cardboard_box_is_lifted() {
+    check_lifted("cardboard_box");
+}
+
+#[test]
+fn a_low_friction_slide_is_decided_within_0_2_s() {
+    let j = decide("tests/objects/slide_low_friction.yaml");
+    assert_eq!(probe(&j, "leaving_floor")["verdict"], "still");
+    let ts = probe(&j, "tilt_slide");
+    assert_eq!(ts["verdict"], "slide", "{ts}");
+    assert_eq!(j["strategy"], "push");
+    let l = latency(ts);
+    assert!((0.0..=0.2).contains(&l), "slide latency {l} s");
+}
