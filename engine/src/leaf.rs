@@ -24,6 +24,13 @@ pub trait Leaf<C> {
     fn on_halted(&mut self, ctx: &mut TickCtx<'_, C>) {
         let _ = ctx;
     }
+    /// True for a synchronous leaf (BehaviorTree.CPP's `SyncActionNode` / `ConditionNode`):
+    /// the engine then calls `on_start` on every tick it is ticked, whatever it returned
+    /// before, instead of replaying a finished status. Leaves registered with
+    /// [`crate::Registry::register_sync`] are synchronous. Default: false (stateful).
+    fn is_sync(&self) -> bool {
+        false
+    }
 }
 
 /// A port read or write that failed at tick time.

@@ -67,6 +67,9 @@ impl<C, F: FnMut(&mut TickCtx<'_, C>) -> Status> Leaf<C> for FnLeaf<F> {
     fn on_running(&mut self, ctx: &mut TickCtx<'_, C>) -> Status {
         (self.0)(ctx)
     }
+    fn is_sync(&self) -> bool {
+        true
+    }
 }
 
 impl<C: 'static> Registry<C> {
@@ -127,7 +130,9 @@ impl<C: 'static> Registry<C> {
     }
 
     /// Registers a synchronous leaf (a condition or an instant action): `make` builds, per
-    /// instance, a closure called on every tick that returns `Success` or `Failure`.
+    /// instance, a closure called on every tick that returns `Success` or `Failure`. As
+    /// BehaviorTree.CPP's `SyncActionNode` / `ConditionNode`, it runs every time it is ticked,
+    /// even if it finished on an earlier tick and was not reset since.
     pub fn register_sync<F>(
         &mut self,
         spec: LeafSpec,

@@ -28,9 +28,11 @@ pub(crate) enum CmpOp {
 #[derive(Debug)]
 pub(crate) enum Kind {
     Sequence,
+    AsyncSequence,
     SequenceWithMemory,
     ReactiveSequence,
     Fallback,
+    AsyncFallback,
     ReactiveFallback,
     Parallel {
         success: i64,
@@ -81,6 +83,9 @@ pub(crate) enum Kind {
     },
     Leaf {
         index: u32,
+        /// Synchronous (`register_sync`): run on every tick, as BehaviorTree.CPP's
+        /// `SyncActionNode` / `ConditionNode`.
+        sync: bool,
     },
 }
 
@@ -161,7 +166,9 @@ impl<C> std::fmt::Debug for Tree<C> {
 }
 
 impl<C> Tree<C> {
-    /// Ticks the root once at simulation time `now_s` (s) and returns its status.
+    /// Ticks the root once at simulation time `now_s` (s) and returns its status. As
+    /// BehaviorTree.CPP's `tickRoot`, a root that returns success or failure is then reset to
+    /// idle (traced as a `reset`), so ticking again starts a new run.
     pub fn tick(&mut self, now_s: f64, user: &mut C) -> Status {
         self.tick_no += 1;
         self.now_s = now_s;
@@ -171,7 +178,13 @@ impl<C> Tree<C> {
         if self.nodes.is_empty() {
             return Status::Failure;
         }
-        self.tick_node(0, user)
+        let s = self.tick_node(0, user);
+        // BehaviorTree.CPP `Tree::tickRoot`: a root that completed is reset to idle, so the
+        // next tick starts a fresh run of it (a root leaf is started again, not replayed).
+        if s.is_completed() {
+            self.set_status(0, Status::Idle, Cause::Reset);
+        }
+        s
     }
 
     /// Halts every running node (each running leaf's `on_halted` runs once) and resets the tree
@@ -182,9 +195,10 @@ impl<C> Tree<C> {
         }
     }
 
-    /// Status of the root after the last tick.
+    /// What the root returned on the last tick (`Idle` before the first tick). A root that
+    /// completed is itself idle again (see [`Tree::tick`]); this is its result.
     pub fn root_status(&self) -> Status {
-        self.nodes.first().map_or(Status::Idle, |n| n.status)
+        self.returned.first().copied().unwrap_or(Status::Idle)
     }
 
     /// Number of nodes (subtree instances expanded).
@@ -280,7 +294,11 @@ impl<C> Tree<C> {
         self.visited[id] = self.tick_no;
         let s = self.exec(id, user);
         self.returned[id] = s;
-        self.set_status(id, s, Cause::Tick);
+        // "Preserve the IDLE state if skipped, but communicate SKIPPED to parent"
+        // (BehaviorTree.CPP `TreeNode::executeTick`): a skipped node keeps its status.
+        if s != Status::Skipped {
+            self.set_status(id, s, Cause::Tick);
+        }
         s
     }
 

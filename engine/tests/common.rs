@@ -51,7 +51,7 @@ impl Leaf<Log> for Probe {
     }
 }
 
-/// A registry with the `probe` leaf.
+/// A registry with the stateful `probe` leaf and the synchronous `sync_probe` leaf.
 pub fn registry() -> Registry<Log> {
     let mut r = Registry::new();
     r.register(
@@ -78,6 +78,39 @@ pub fn registry() -> Registry<Log> {
         },
     )
     .expect("probe registers");
+    r.register_sync(
+        LeafSpec {
+            name: "sync_probe",
+            doc: "a synchronous leaf: logs `label.tick` on every call and returns `statuses` one per call",
+            kind: LeafKind::Condition,
+            ports: vec![
+                PortSpec::input("label", PortType::String, "label in the log"),
+                PortSpec::input(
+                    "statuses",
+                    PortType::List,
+                    "statuses returned per call; the last repeats",
+                )
+                .with_default(Value::List(Rc::from(vec![Value::Str("success".into())]))),
+            ],
+        },
+        |p| {
+            let name: In<Rc<str>> = p.input("label")?;
+            let statuses: In<Rc<[Value]>> = p.input("statuses")?;
+            let mut calls = 0usize;
+            Ok(move |ctx: &mut TickCtx<'_, Log>| {
+                let label = ctx.read(&name).unwrap_or_else(|_| "?".into());
+                ctx.user().push(format!("{label}.tick"));
+                let list = ctx.read(&statuses).unwrap_or_else(|_| Rc::from(Vec::new()));
+                let i = calls.min(list.len().saturating_sub(1));
+                calls += 1;
+                match list.get(i) {
+                    Some(Value::Str(s)) => Status::from_name(s).unwrap_or(Status::Failure),
+                    _ => Status::Failure,
+                }
+            })
+        },
+    )
+    .expect("sync_probe registers");
     r
 }
 
@@ -103,6 +136,26 @@ pub fn run(yaml: &str, ticks: usize) -> String {
         if !log.is_empty() {
             out.push_str(&format!("  calls: {}\n", log.join(", ")));
         }
+    }
+    out
+}
+
+/// Ticks `yaml` `ticks` times at t = 0, 0.01, ... s and returns one line per tick: the root's
+/// result, then the lifecycle calls of that tick (`"running: a.on_start, b.tick"`).
+pub fn ticks(yaml: &str, ticks: usize) -> Vec<String> {
+    let reg = registry();
+    let mut tree = load(&reg, yaml);
+    ticks_of(&mut tree, ticks)
+}
+
+/// As [`ticks`], on a tree already loaded (ticking goes on from its current tick count).
+pub fn ticks_of(tree: &mut Tree<Log>, ticks: usize) -> Vec<String> {
+    let mut out = Vec::new();
+    for _ in 0..ticks {
+        let mut log = Log::new();
+        let t = tree.tick_count() as f64 * 0.01;
+        let s = tree.tick(t, &mut log);
+        out.push(format!("{s}: {}", log.join(", ")));
     }
     out
 }

@@ -187,8 +187,10 @@ trees:
 fn sequence_with_memory_resumes_at_the_failed_child_on_the_next_run() {
     let out = run(
         "sequence_with_memory: [{probe: {label: a}}, {probe: {label: b, statuses: [failure]}}, {probe: {label: c}}]",
-        2,
+        3,
     );
+    // Tick 1: a succeeds from idle, so the sequence yields (wake-up rule); tick 2: b fails;
+    // tick 3: the new run resumes at b.
     assert_eq!(
         out.matches("a.on_start").count(),
         1,

@@ -4,8 +4,17 @@ use crate::status::Status;
 use crate::tree::{Kind, Tree};
 
 impl<C> Tree<C> {
-    /// `Sequence` and `SequenceWithMemory`.
-    pub(super) fn tick_sequence(&mut self, id: usize, user: &mut C, memory: bool) -> Status {
+    /// `Sequence`, `AsyncSequence` and `SequenceWithMemory`. With `wake` (async_sequence and
+    /// sequence_with_memory, whose `requiresWakeUp()` is true in every factory-built tree), a
+    /// child that succeeded straight from idle ends the tick with `Running` when more children
+    /// remain: the next child is ticked on the next tick.
+    pub(super) fn tick_sequence(
+        &mut self,
+        id: usize,
+        user: &mut C,
+        memory: bool,
+        wake: bool,
+    ) -> Status {
         let count = self.nodes[id].count as i64;
         if self.nodes[id].status == Status::Idle {
             // skipped_count_ is reset when the node starts (kept in `n`).
@@ -13,6 +22,7 @@ impl<C> Tree<C> {
         }
         while self.nodes[id].cursor < count {
             let c = self.child(id, self.nodes[id].cursor as usize);
+            let prev = self.nodes[c].status;
             match self.tick_node(c, user) {
                 Status::Running => return Status::Running,
                 Status::Failure => {
@@ -28,7 +38,12 @@ impl<C> Tree<C> {
                     }
                     return Status::Failure;
                 }
-                Status::Success => self.nodes[id].cursor += 1,
+                Status::Success => {
+                    self.nodes[id].cursor += 1;
+                    if wake && prev == Status::Idle && self.nodes[id].cursor < count {
+                        return Status::Running;
+                    }
+                }
                 Status::Skipped => {
                     self.nodes[id].cursor += 1;
                     self.nodes[id].n += 1;
@@ -47,14 +62,16 @@ impl<C> Tree<C> {
         }
     }
 
-    /// `Fallback`.
-    pub(super) fn tick_fallback(&mut self, id: usize, user: &mut C) -> Status {
+    /// `Fallback` and `AsyncFallback` (`wake`: a child that failed straight from idle ends the
+    /// tick with `Running` when more children remain).
+    pub(super) fn tick_fallback(&mut self, id: usize, user: &mut C, wake: bool) -> Status {
         let count = self.nodes[id].count as i64;
         if self.nodes[id].status == Status::Idle {
             self.nodes[id].n = 0;
         }
         while self.nodes[id].cursor < count {
             let c = self.child(id, self.nodes[id].cursor as usize);
+            let prev = self.nodes[c].status;
             match self.tick_node(c, user) {
                 Status::Running => return Status::Running,
                 Status::Success => {
@@ -62,7 +79,12 @@ impl<C> Tree<C> {
                     self.nodes[id].cursor = 0;
                     return Status::Success;
                 }
-                Status::Failure => self.nodes[id].cursor += 1,
+                Status::Failure => {
+                    self.nodes[id].cursor += 1;
+                    if wake && prev == Status::Idle && self.nodes[id].cursor < count {
+                        return Status::Running;
+                    }
+                }
                 Status::Skipped => {
                     self.nodes[id].cursor += 1;
                     self.nodes[id].n += 1;
@@ -175,7 +197,9 @@ impl<C> Tree<C> {
         self.reset_children(id, user);
     }
 
-    /// `IfThenElseNode`: the condition is ticked only while no branch is running.
+    /// `IfThenElseNode`: the condition is ticked only while no branch is running. With two
+    /// children, a failed condition is returned as is: the children are not reset (the
+    /// condition keeps its failure until an ancestor resets it), as in BehaviorTree.CPP.
     pub(super) fn tick_if_then_else(&mut self, id: usize, user: &mut C) -> Status {
         let count = self.nodes[id].count;
         if self.nodes[id].cursor == 0 {
@@ -184,10 +208,7 @@ impl<C> Tree<C> {
                 Status::Running => return Status::Running,
                 Status::Success => self.nodes[id].cursor = 1,
                 Status::Failure if count == 3 => self.nodes[id].cursor = 2,
-                Status::Failure => {
-                    self.reset_children(id, user);
-                    return Status::Failure;
-                }
+                Status::Failure => return Status::Failure,
                 // BehaviorTree.CPP has no rule for a skipped condition; it is treated as
                 // "nothing ran".
                 Status::Skipped => {

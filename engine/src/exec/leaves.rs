@@ -123,10 +123,12 @@ impl<C> Tree<C> {
         }
     }
 
-    /// A registered leaf, as `StatefulActionNode::tick`.
-    pub(super) fn tick_leaf(&mut self, id: usize, index: usize, user: &mut C) -> Status {
+    /// A registered leaf: a stateful one as `StatefulActionNode::tick` (a finished status is
+    /// returned again until the leaf is reset), a synchronous one as `SyncActionNode` (run on
+    /// every tick).
+    pub(super) fn tick_leaf(&mut self, id: usize, index: usize, sync: bool, user: &mut C) -> Status {
         let prev = self.nodes[id].status;
-        if !matches!(prev, Status::Idle | Status::Running) {
+        if !sync && !matches!(prev, Status::Idle | Status::Running) {
             return prev;
         }
         let mut ctx = TickCtx {
@@ -138,7 +140,7 @@ impl<C> Tree<C> {
             bindings: &self.leaf_bindings[index],
         };
         let leaf = &mut self.leaves[index];
-        let s = if prev == Status::Idle {
+        let s = if sync || prev == Status::Idle {
             leaf.on_start(&mut ctx)
         } else {
             leaf.on_running(&mut ctx)

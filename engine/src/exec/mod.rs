@@ -1,8 +1,10 @@
 //! Execution rules: one `tick` and one `halt` per node kind, as BehaviorTree.CPP v4.
 //!
-//! Every tree built by BehaviorTree.CPP's factory has a wake-up signal, so its `retry` and
-//! `repeat` return `Running` between attempts of a child that finished synchronously; this
-//! engine does the same (one attempt or cycle per tick).
+//! Every tree built by BehaviorTree.CPP's factory has a wake-up signal, so its `retry`,
+//! `repeat`, `sequence_with_memory`, `async_sequence` and `async_fallback` return `Running`
+//! after a child that finished straight from idle (when there is more to do); this engine
+//! does the same (one attempt, cycle or child per tick). `sequence` and `fallback` go on in
+//! the same tick.
 
 mod controls;
 mod decorators;
@@ -15,10 +17,12 @@ impl<C> Tree<C> {
     /// Dispatches one tick of node `id` (its status is recorded by the caller).
     pub(crate) fn exec(&mut self, id: usize, user: &mut C) -> Status {
         match self.nodes[id].kind {
-            Kind::Sequence => self.tick_sequence(id, user, false),
-            Kind::SequenceWithMemory => self.tick_sequence(id, user, true),
+            Kind::Sequence => self.tick_sequence(id, user, false, false),
+            Kind::AsyncSequence => self.tick_sequence(id, user, false, true),
+            Kind::SequenceWithMemory => self.tick_sequence(id, user, true, true),
             Kind::ReactiveSequence => self.tick_reactive(id, user, true),
-            Kind::Fallback => self.tick_fallback(id, user),
+            Kind::Fallback => self.tick_fallback(id, user, false),
+            Kind::AsyncFallback => self.tick_fallback(id, user, true),
             Kind::ReactiveFallback => self.tick_reactive(id, user, false),
             Kind::Parallel { success, failure } => self.tick_parallel(id, user, success, failure),
             Kind::IfThenElse => self.tick_if_then_else(id, user),
@@ -34,8 +38,13 @@ impl<C> Tree<C> {
             Kind::RunOnce { then_skip } => self.tick_run_once(id, user, then_skip),
             Kind::KeepRunningUntilFailure => self.tick_keep_running(id, user),
             Kind::SubTree => {
+                // SubTreeNode::tick: a completed child is reset.
                 let c = self.child(id, 0);
-                self.tick_node(c, user)
+                let s = self.tick_node(c, user);
+                if s.is_completed() {
+                    self.halt_node(c, user);
+                }
+                s
             }
             Kind::AlwaysSuccess => Status::Success,
             Kind::AlwaysFailure => Status::Failure,
@@ -43,7 +52,7 @@ impl<C> Tree<C> {
             Kind::Set { .. } => self.tick_set(id),
             Kind::Check { .. } => self.tick_check(id),
             Kind::Wait { .. } => self.tick_wait(id),
-            Kind::Leaf { index } => self.tick_leaf(id, index as usize, user),
+            Kind::Leaf { index, sync } => self.tick_leaf(id, index as usize, sync, user),
         }
     }
 
@@ -54,7 +63,11 @@ impl<C> Tree<C> {
         match node.kind {
             // SequenceWithMemory::halt keeps its index in BehaviorTree.CPP v4.
             Kind::SequenceWithMemory | Kind::RunOnce { .. } => {}
-            Kind::Sequence | Kind::Fallback | Kind::IfThenElse => node.cursor = 0,
+            Kind::Sequence
+            | Kind::AsyncSequence
+            | Kind::Fallback
+            | Kind::AsyncFallback
+            | Kind::IfThenElse => node.cursor = 0,
             Kind::ReactiveSequence | Kind::ReactiveFallback | Kind::Switch { .. } => {
                 node.cursor = -1
             }
@@ -63,7 +76,7 @@ impl<C> Tree<C> {
                 node.m = 0;
             }
             Kind::Timeout { .. } | Kind::Delay { .. } => node.flag = false,
-            Kind::Leaf { index } => {
+            Kind::Leaf { index, .. } => {
                 self.halt_leaf(id, index as usize, user);
                 return;
             }

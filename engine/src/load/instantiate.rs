@@ -229,10 +229,12 @@ impl<'a, C: 'static> Instantiator<'a, C> {
                         specs: &spec.ports,
                     }) {
                         Ok(leaf) => {
+                            let sync = leaf.is_sync();
                             self.leaves.push(leaf);
                             self.leaf_bindings.push(binds.into_boxed_slice());
                             Kind::Leaf {
                                 index: (self.leaves.len() - 1) as u32,
+                                sync,
                             }
                         }
                         Err(e) => {
