@@ -3,6 +3,10 @@
 //! Every `{key}` of every scope (main tree and each subtree instance) is resolved to a
 //! [`SlotId`] when the tree is built; remapped subtree ports share their parent's slot. Ticks index
 //! slots directly: no string lookup happens while a tree runs.
+//!
+//! Each slot also counts its writes (BehaviorTree.CPP's `Entry::sequence_id`): an initial value
+//! counts as the first write. `was_entry_updated`, `skip_unless_updated` and `wait_value_update`
+//! compare it with the count they saw last.
 
 use std::rc::Rc;
 
@@ -18,12 +22,15 @@ pub struct Blackboard {
     values: Vec<Option<Value>>,
     names: Vec<Rc<str>>,
     types: Vec<PortType>,
+    /// Writes so far, per slot (never reset, not even by `unset`).
+    seq: Vec<u64>,
 }
 
 impl Blackboard {
     /// Adds a slot; `name` is scoped (`key` in the main tree, `path/of/subtree/key` inside a
     /// subtree instance).
     pub(crate) fn add_slot(&mut self, name: Rc<str>, ty: PortType, init: Option<Value>) -> SlotId {
+        self.seq.push(u64::from(init.is_some()));
         self.values.push(init);
         self.names.push(name);
         self.types.push(ty);
@@ -35,7 +42,24 @@ impl Blackboard {
     }
 
     pub(crate) fn set_initial(&mut self, slot: SlotId, v: Value) {
-        self.values[slot.0 as usize] = Some(v);
+        let i = slot.0 as usize;
+        if self.values[i].is_none() {
+            self.seq[i] += 1;
+        }
+        self.values[i] = Some(v);
+    }
+
+    /// How many times a slot has been written (its initial value counts as one write); `0` for
+    /// a slot never written. Unsetting a slot does not reset it.
+    pub fn sequence_id(&self, slot: SlotId) -> u64 {
+        self.seq.get(slot.0 as usize).copied().unwrap_or(0)
+    }
+
+    /// Removes a slot's value (BehaviorTree.CPP `Blackboard::unset`).
+    pub(crate) fn unset(&mut self, slot: SlotId) {
+        if let Some(v) = self.values.get_mut(slot.0 as usize) {
+            *v = None;
+        }
     }
 
     /// Number of slots.
@@ -92,6 +116,7 @@ impl Blackboard {
             ));
         }
         self.values[i] = Some(v);
+        self.seq[i] += 1;
         Ok(())
     }
 

@@ -12,6 +12,8 @@ pub enum ChildCount {
     One,
     /// At least one.
     AtLeastOne,
+    /// At least two (`try_catch`: the try children, then the catch child).
+    AtLeastTwo,
     /// Two or three (`if_then_else`, `while_do_else`).
     TwoOrThree,
     /// One per case plus a default (`switch`).
@@ -25,6 +27,7 @@ impl ChildCount {
             ChildCount::None => "no children",
             ChildCount::One => "exactly 1 child",
             ChildCount::AtLeastOne => "1 or more children",
+            ChildCount::AtLeastTwo => "2 or more children",
             ChildCount::TwoOrThree => "2 or 3 children",
             ChildCount::CasesPlusOne => "one child per case, then a default child",
         }
@@ -160,6 +163,81 @@ fn wait() -> Vec<PortSpec> {
     )]
 }
 
+fn parallel_all() -> Vec<PortSpec> {
+    vec![
+        PortSpec::input(
+            "max_failures",
+            PortType::Int,
+            "failed children that make it fail once all finished; negative counts from all (-1 = all)",
+        )
+        .with_default(Value::Int(1)),
+    ]
+}
+fn try_catch() -> Vec<PortSpec> {
+    vec![
+        PortSpec::input(
+            "catch_on_halt",
+            PortType::Bool,
+            "when halted while a try child runs, tick the catch child once (halting it if it runs)",
+        )
+        .with_default(Value::Bool(false)),
+    ]
+}
+fn loop_ports(value: PortType, value_doc: &'static str) -> Vec<PortSpec> {
+    vec![
+        PortSpec::input(
+            "queue",
+            PortType::Any,
+            "the values: a literal \"1;2;3\" or list [1, 2, 3], or \"{key}\" holding a list or such a string",
+        ),
+        PortSpec::input(
+            "if_empty",
+            PortType::Enum(&["success", "failure", "skipped"]),
+            "returned when the queue is empty (also at the end of the loop)",
+        )
+        .with_default(Value::Str("success".into())),
+        PortSpec::output("value", value, value_doc),
+    ]
+}
+fn loop_int() -> Vec<PortSpec> {
+    loop_ports(
+        PortType::Int,
+        "\"{key}\" receiving each value before the child runs",
+    )
+}
+fn loop_double() -> Vec<PortSpec> {
+    loop_ports(
+        PortType::Float,
+        "\"{key}\" receiving each value before the child runs",
+    )
+}
+fn loop_bool() -> Vec<PortSpec> {
+    loop_ports(
+        PortType::Bool,
+        "\"{key}\" receiving each value before the child runs",
+    )
+}
+fn loop_string() -> Vec<PortSpec> {
+    loop_ports(
+        PortType::String,
+        "\"{key}\" receiving each value before the child runs",
+    )
+}
+fn unset() -> Vec<PortSpec> {
+    vec![PortSpec::output(
+        "key",
+        PortType::Any,
+        "the key removed, \"{key}\"",
+    )]
+}
+fn entry() -> Vec<PortSpec> {
+    vec![PortSpec::input(
+        "entry",
+        PortType::Any,
+        "the key watched, \"{key}\"",
+    )]
+}
+
 macro_rules! b {
     ($n:literal, $c:literal, $ch:ident, $p:ident, $d:literal) => {
         BuiltinSpec {
@@ -189,6 +267,13 @@ pub static BUILTINS: &[BuiltinSpec] = &[
         "Like sequence, but after a failure the next run resumes at the failed child."
     ),
     b!(
+        "async_sequence",
+        "control",
+        AtLeastOne,
+        none,
+        "Like sequence, but returns running after each child that succeeded at once, ticking the next one on the next tick."
+    ),
+    b!(
         "reactive_sequence",
         "control",
         AtLeastOne,
@@ -203,6 +288,13 @@ pub static BUILTINS: &[BuiltinSpec] = &[
         "Ticks children in order until one succeeds; resumes at a running child."
     ),
     b!(
+        "async_fallback",
+        "control",
+        AtLeastOne,
+        none,
+        "Like fallback, but returns running after each child that failed at once, ticking the next one on the next tick."
+    ),
+    b!(
         "reactive_fallback",
         "control",
         AtLeastOne,
@@ -215,6 +307,20 @@ pub static BUILTINS: &[BuiltinSpec] = &[
         AtLeastOne,
         parallel,
         "Ticks all unfinished children each tick; succeeds/fails on the thresholds, halting the rest."
+    ),
+    b!(
+        "parallel_all",
+        "control",
+        AtLeastOne,
+        parallel_all,
+        "Ticks all unfinished children each tick until every one finished; fails if `max_failures` of them failed."
+    ),
+    b!(
+        "try_catch",
+        "control",
+        AtLeastTwo,
+        try_catch,
+        "Ticks the try children (all but the last) as a sequence; if one fails, runs the last (catch) child, then fails."
     ),
     b!(
         "if_then_else",
@@ -294,6 +400,48 @@ pub static BUILTINS: &[BuiltinSpec] = &[
         "Runs the child to completion once; later runs skip it (or repeat its result)."
     ),
     b!(
+        "loop_int",
+        "decorator",
+        One,
+        loop_int,
+        "Pops each int of `queue` into `value` and ticks the child; running until the queue is empty, fails if the child fails."
+    ),
+    b!(
+        "loop_double",
+        "decorator",
+        One,
+        loop_double,
+        "loop_int over floats."
+    ),
+    b!(
+        "loop_bool",
+        "decorator",
+        One,
+        loop_bool,
+        "loop_int over bools."
+    ),
+    b!(
+        "loop_string",
+        "decorator",
+        One,
+        loop_string,
+        "loop_int over strings."
+    ),
+    b!(
+        "skip_unless_updated",
+        "decorator",
+        One,
+        entry,
+        "Ticks the child only if `entry` was written since this node last looked; else skipped."
+    ),
+    b!(
+        "wait_value_update",
+        "decorator",
+        One,
+        entry,
+        "Ticks the child only if `entry` was written since this node last looked; else running."
+    ),
+    b!(
         "keep_running_until_failure",
         "decorator",
         One,
@@ -322,6 +470,20 @@ pub static BUILTINS: &[BuiltinSpec] = &[
         None,
         check,
         "Succeeds if `key op value` holds, fails otherwise (or if the key is unset)."
+    ),
+    b!(
+        "unset_blackboard",
+        "leaf",
+        None,
+        unset,
+        "Removes the value of `key` (it reads as unset again); succeeds."
+    ),
+    b!(
+        "was_entry_updated",
+        "leaf",
+        None,
+        entry,
+        "Succeeds if `entry` was written since this node last looked, fails otherwise (or if unset)."
     ),
     b!(
         "wait",

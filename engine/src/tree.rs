@@ -11,7 +11,7 @@ use crate::load::diag::Loc;
 use crate::ports::Binding;
 use crate::status::Status;
 use crate::trace::{Cause, TraceBuffer, TraceEvent};
-use crate::value::Value;
+use crate::value::{PortType, Value};
 
 /// Comparison of the `check` leaf.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -38,6 +38,13 @@ pub(crate) enum Kind {
         success: i64,
         failure: i64,
     },
+    ParallelAll {
+        /// Failure threshold as given (negative = counted from all children).
+        max_failures: i64,
+    },
+    TryCatch {
+        catch_on_halt: bool,
+    },
     IfThenElse,
     WhileDoElse,
     Switch {
@@ -63,6 +70,23 @@ pub(crate) enum Kind {
         then_skip: bool,
     },
     KeepRunningUntilFailure,
+    Loop {
+        /// A literal queue (already a list of `elem`) or a slot holding a list or a string.
+        queue: Binding,
+        /// Where each value is written.
+        value: SlotId,
+        /// Element type.
+        elem: PortType,
+        /// Returned when the queue is empty.
+        if_empty: Status,
+        /// The queue of the current run (`n` is the position of its next value).
+        current: Option<Rc<[Value]>>,
+    },
+    EntryUpdated {
+        entry: SlotId,
+        /// `Skipped` (skip_unless_updated) or `Running` (wait_value_update).
+        if_not_updated: Status,
+    },
     SubTree,
     AlwaysSuccess,
     AlwaysFailure,
@@ -80,6 +104,12 @@ pub(crate) enum Kind {
     },
     Wait {
         seconds: Binding,
+    },
+    Unset {
+        key: SlotId,
+    },
+    WasEntryUpdated {
+        entry: SlotId,
     },
     Leaf {
         index: u32,

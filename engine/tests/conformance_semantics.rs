@@ -105,12 +105,18 @@ fn if_then_else_with_two_children_keeps_the_failed_condition_status() {
     let out = ticks_of(&mut tree, 2);
     // Tick 2: the condition is still FAILURE, so StatefulActionNode::tick returns it unrun.
     assert_eq!(out, lines(&["failure: cond.on_start", "failure: "]));
-    assert_eq!(tree.statuses(), vec![Status::Idle, Status::Failure, Status::Idle]);
+    assert_eq!(
+        tree.statuses(),
+        vec![Status::Idle, Status::Failure, Status::Idle]
+    );
     let sync = ticks(
         "if_then_else: [{sync_probe: {label: cond, statuses: [failure, success]}}, {probe: {label: then}}]",
         2,
     );
-    assert_eq!(sync, lines(&["failure: cond.tick", "success: cond.tick, then.on_start"]));
+    assert_eq!(
+        sync,
+        lines(&["failure: cond.tick", "success: cond.tick, then.on_start"])
+    );
 }
 
 /// `src/decorators/subtree_node.cpp`: a subtree whose child completed resets it, so `repeat`

@@ -40,20 +40,35 @@ impl<C> Tree<C> {
                 }
             },
         };
+        if self.write_slot(id, key, v) {
+            Status::Success
+        } else {
+            Status::Failure
+        }
+    }
+
+    /// Writes `v` into `slot` for node `id`, tracing the write; false (and a warning) if the
+    /// slot's type refuses it.
+    pub(super) fn write_slot(
+        &mut self,
+        id: usize,
+        slot: crate::blackboard::SlotId,
+        v: crate::value::Value,
+    ) -> bool {
         if self.trace.enabled {
             self.trace.push(TraceEvent::Write {
                 tick: self.tick_no,
                 time_s: self.now_s,
-                slot: key,
+                slot,
                 value: v.clone(),
             });
         }
-        tracing::debug!(target: "haul_engine::trace", tick = self.tick_no, t = self.now_s, key = self.bb.name(key), value = %v, "write");
-        match self.bb.store(key, v) {
-            Ok(()) => Status::Success,
+        tracing::debug!(target: "haul_engine::trace", tick = self.tick_no, t = self.now_s, key = self.bb.name(slot), value = %v, "write");
+        match self.bb.store(slot, v) {
+            Ok(()) => true,
             Err(e) => {
                 self.warn_node(id, &e);
-                Status::Failure
+                false
             }
         }
     }
@@ -126,7 +141,13 @@ impl<C> Tree<C> {
     /// A registered leaf: a stateful one as `StatefulActionNode::tick` (a finished status is
     /// returned again until the leaf is reset), a synchronous one as `SyncActionNode` (run on
     /// every tick).
-    pub(super) fn tick_leaf(&mut self, id: usize, index: usize, sync: bool, user: &mut C) -> Status {
+    pub(super) fn tick_leaf(
+        &mut self,
+        id: usize,
+        index: usize,
+        sync: bool,
+        user: &mut C,
+    ) -> Status {
         let prev = self.nodes[id].status;
         if !sync && !matches!(prev, Status::Idle | Status::Running) {
             return prev;

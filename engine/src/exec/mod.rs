@@ -9,6 +9,11 @@
 mod controls;
 mod decorators;
 mod leaves;
+mod loops;
+mod more_controls;
+mod updated;
+
+pub(crate) use loops::queue_of;
 
 use crate::status::Status;
 use crate::tree::{Kind, Tree};
@@ -25,6 +30,8 @@ impl<C> Tree<C> {
             Kind::AsyncFallback => self.tick_fallback(id, user, true),
             Kind::ReactiveFallback => self.tick_reactive(id, user, false),
             Kind::Parallel { success, failure } => self.tick_parallel(id, user, success, failure),
+            Kind::ParallelAll { max_failures } => self.tick_parallel_all(id, user, max_failures),
+            Kind::TryCatch { .. } => self.tick_try_catch(id, user),
             Kind::IfThenElse => self.tick_if_then_else(id, user),
             Kind::WhileDoElse => self.tick_while_do_else(id, user),
             Kind::Switch { .. } => self.tick_switch(id, user),
@@ -37,6 +44,8 @@ impl<C> Tree<C> {
             Kind::Delay { .. } => self.tick_delay(id, user),
             Kind::RunOnce { then_skip } => self.tick_run_once(id, user, then_skip),
             Kind::KeepRunningUntilFailure => self.tick_keep_running(id, user),
+            Kind::Loop { .. } => self.tick_loop(id, user),
+            Kind::EntryUpdated { .. } => self.tick_entry_updated(id, user),
             Kind::SubTree => {
                 // SubTreeNode::tick: a completed child is reset.
                 let c = self.child(id, 0);
@@ -52,6 +61,11 @@ impl<C> Tree<C> {
             Kind::Set { .. } => self.tick_set(id),
             Kind::Check { .. } => self.tick_check(id),
             Kind::Wait { .. } => self.tick_wait(id),
+            Kind::Unset { key } => {
+                self.bb.unset(key);
+                Status::Success
+            }
+            Kind::WasEntryUpdated { .. } => self.tick_was_entry_updated(id),
             Kind::Leaf { index, sync } => self.tick_leaf(id, index as usize, sync, user),
         }
     }
@@ -71,10 +85,18 @@ impl<C> Tree<C> {
             Kind::ReactiveSequence | Kind::ReactiveFallback | Kind::Switch { .. } => {
                 node.cursor = -1
             }
-            Kind::Parallel { .. } | Kind::Retry { .. } | Kind::Repeat { .. } => {
+            Kind::Parallel { .. }
+            | Kind::ParallelAll { .. }
+            | Kind::Retry { .. }
+            | Kind::Repeat { .. } => {
                 node.n = 0;
                 node.m = 0;
             }
+            Kind::TryCatch { catch_on_halt } => {
+                self.halt_try_catch(id, user, catch_on_halt);
+                return;
+            }
+            Kind::EntryUpdated { .. } => node.flag = false,
             Kind::Timeout { .. } | Kind::Delay { .. } => node.flag = false,
             Kind::Leaf { index, .. } => {
                 self.halt_leaf(id, index as usize, user);

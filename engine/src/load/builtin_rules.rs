@@ -21,6 +21,45 @@ impl<C: 'static> Compiler<'_, C> {
         }
     }
 
+    /// The loops: a literal queue is parsed to the loop's type now; `if_empty` is a literal.
+    fn loop_rules(&mut self, d: &mut DNode, specs: &[PortSpec]) -> bool {
+        let elem = match d.ports.get(2) {
+            Some(p) => p.ty,
+            None => return false,
+        };
+        let mut ok = true;
+        match Self::port(d, "if_empty", specs).map(|p| (&p.val, p.loc.clone())) {
+            Some((PortVal::Literal(_), _)) => {}
+            Some((PortVal::Ref(_), at)) => {
+                self.diags.err(
+                    &at,
+                    "`if_empty` is a literal: success, failure or skipped",
+                    None,
+                );
+                ok = false;
+            }
+            None => ok = false,
+        }
+        if let PortVal::Literal(v) = &d.ports[0].val {
+            match crate::exec::queue_of(v, elem) {
+                Ok(q) => d.ports[0].val = PortVal::Literal(Value::List(q)),
+                Err(e) => {
+                    let ty: &str = &d.type_name;
+                    self.diags.err(
+                        &d.ports[0].loc,
+                        format!("`queue` of `{ty}`: {e}"),
+                        Some(format!(
+                            "a queue of {}s: a list like [a, b] or a string like \"a;b\"",
+                            elem.name()
+                        )),
+                    );
+                    ok = false;
+                }
+            }
+        }
+        ok
+    }
+
     /// Checks that only some built-ins need: thresholds, counts, durations, statuses, and the
     /// types `set` / `check` give their keys.
     pub(super) fn builtin_rules(&mut self, d: &mut DNode, given: &[(&str, &YNode, &YNode)]) {
@@ -64,6 +103,48 @@ impl<C: 'static> Compiler<'_, C> {
                     }
                 }
                 ok
+            }
+            "parallel_all" => match lit(d, "max_failures") {
+                Some((Value::Int(t), at)) if t == 0 || t > nch || t < -nch => bad(
+                    self.diags,
+                    &at,
+                    format!(
+                        "parallel_all `max_failures` is {t} but it has {nch} children: {}",
+                        if t == 0 {
+                            "0 would always fail"
+                        } else {
+                            "it could never fail"
+                        }
+                    ),
+                ),
+                Some(_) => true,
+                None => bad(
+                    self.diags,
+                    &d.loc,
+                    "parallel_all `max_failures` must be a literal int".into(),
+                ),
+            },
+            "try_catch" => match lit(d, "catch_on_halt") {
+                Some(_) => true,
+                None => bad(
+                    self.diags,
+                    &d.loc,
+                    "try_catch `catch_on_halt` must be a literal bool".into(),
+                ),
+            },
+            "loop_int" | "loop_double" | "loop_bool" | "loop_string" => self.loop_rules(d, &specs),
+            "was_entry_updated" | "skip_unless_updated" | "wait_value_update" => {
+                match Self::port(d, "entry", &specs) {
+                    Some(p) if matches!(p.val, PortVal::Literal(_)) => bad(
+                        self.diags,
+                        &p.loc.clone(),
+                        format!(
+                            "`{}` watches a blackboard entry: `entry` is a key, found a literal",
+                            b.name
+                        ),
+                    ),
+                    _ => true,
+                }
             }
             "retry" | "repeat" => {
                 let port = if b.name == "retry" {

@@ -202,6 +202,7 @@ impl<C: 'static> Compiler<'_, C> {
             ChildCount::None => nch == 0,
             ChildCount::One => nch == 1,
             ChildCount::AtLeastOne => nch >= 1,
+            ChildCount::AtLeastTwo => nch >= 2,
             ChildCount::TwoOrThree => nch == 2 || nch == 3,
             ChildCount::CasesPlusOne => nch >= 1,
         };

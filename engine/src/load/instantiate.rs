@@ -288,6 +288,55 @@ impl<'a, C: 'static> Instantiator<'a, C> {
         match name {
             "sequence" => Kind::Sequence,
             "sequence_with_memory" => Kind::SequenceWithMemory,
+            "async_sequence" => Kind::AsyncSequence,
+            "async_fallback" => Kind::AsyncFallback,
+            "parallel_all" => Kind::ParallelAll {
+                max_failures: int(0),
+            },
+            "try_catch" => Kind::TryCatch {
+                catch_on_halt: matches!(lit(0), Some(Value::Bool(true))),
+            },
+            "loop_int" | "loop_double" | "loop_bool" | "loop_string" => {
+                let elem = match name {
+                    "loop_int" => PortType::Int,
+                    "loop_double" => PortType::Float,
+                    "loop_bool" => PortType::Bool,
+                    _ => PortType::String,
+                };
+                let if_empty = match lit(1) {
+                    Some(Value::Str(s)) => Status::from_name(&s).unwrap_or(Status::Success),
+                    _ => Status::Success,
+                };
+                match at(2) {
+                    Binding::Slot(value) => Kind::Loop {
+                        queue: at(0),
+                        value,
+                        elem,
+                        if_empty,
+                        current: None,
+                    },
+                    Binding::Literal(_) => Kind::AlwaysFailure,
+                }
+            }
+            "unset_blackboard" => match at(0) {
+                Binding::Slot(key) => Kind::Unset { key },
+                Binding::Literal(_) => Kind::AlwaysFailure,
+            },
+            "was_entry_updated" => match at(0) {
+                Binding::Slot(entry) => Kind::WasEntryUpdated { entry },
+                Binding::Literal(_) => Kind::AlwaysFailure,
+            },
+            "skip_unless_updated" | "wait_value_update" => match at(0) {
+                Binding::Slot(entry) => Kind::EntryUpdated {
+                    entry,
+                    if_not_updated: if name == "skip_unless_updated" {
+                        Status::Skipped
+                    } else {
+                        Status::Running
+                    },
+                },
+                Binding::Literal(_) => Kind::AlwaysFailure,
+            },
             "reactive_sequence" => Kind::ReactiveSequence,
             "fallback" => Kind::Fallback,
             "reactive_fallback" => Kind::ReactiveFallback,
