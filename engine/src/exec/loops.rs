@@ -14,7 +14,7 @@ use crate::value::{PortType, Value};
 
 /// One element as the loop's type (ints are accepted as floats, strings are parsed).
 fn element(v: &Value, elem: PortType) -> Result<Value, String> {
-    let bad = || format!("`{v}` is not a {}", elem.name());
+    let bad = || format!("`{v}` is not of type {}", elem.name());
     match (v, elem) {
         (Value::Str(s), PortType::String) => Ok(Value::Str(s.clone())),
         (Value::Str(s), _) => parse(s, elem),
@@ -28,7 +28,7 @@ fn element(v: &Value, elem: PortType) -> Result<Value, String> {
 /// Parses one `;`-separated part as the loop's type.
 fn parse(part: &str, elem: PortType) -> Result<Value, String> {
     let t = part.trim();
-    let bad = || format!("`{part}` is not a {}", elem.name());
+    let bad = || format!("`{part}` is not of type {}", elem.name());
     match elem {
         PortType::Int => t.parse::<i64>().map(Value::Int).map_err(|_| bad()),
         PortType::Float => match t.parse::<f64>() {

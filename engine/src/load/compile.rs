@@ -5,7 +5,7 @@ use std::rc::Rc;
 
 use super::diag::{Diags, Loc};
 use super::document::loc;
-use super::literal::{KeyRef, infer, key_ref, literal};
+use super::literal::{KeyRef, infer, is_same_name, key_ref, key_ref_named, literal};
 use super::yaml::{YKind, YNode};
 use crate::builtins::{self, BuiltinSpec, ChildCount};
 use crate::names::{closest, to_snake_case};
@@ -39,6 +39,8 @@ pub(crate) enum What {
         tree: String,
         tree_loc: Loc,
         remap: Vec<(String, PortVal, Loc)>,
+        /// `_autoremap: true`.
+        autoremap: bool,
     },
     /// Broken node: already reported; instantiated as a failing leaf only to keep checking.
     Invalid,
@@ -212,6 +214,9 @@ impl<C: 'static> Compiler<'_, C> {
                     "wrap several children in a sequence: `{ty}: {{child: {{sequence: [...]}}}}`"
                 )),
                 ChildCount::None => Some(format!("`{ty}` is a leaf")),
+                ChildCount::AtLeastTwo => {
+                    Some("the try children come first, the last child is the catch child".into())
+                }
                 _ => None,
             };
             self.diags.err(
@@ -348,8 +353,17 @@ impl<C: 'static> Compiler<'_, C> {
         let mut tree = None;
         let mut name = None;
         let mut remap = Vec::new();
+        let mut autoremap = false;
         for (k, v) in m {
             match k.scalar() {
+                Some("_autoremap") => match v.as_bool() {
+                    Some(b) => autoremap = b,
+                    None => self.diags.err(
+                        &self.l(v),
+                        format!("`_autoremap` is true or false, found {}", v.describe()),
+                        Some("`_autoremap: true` maps every key of the subtree not under `ports:` to the parent's key of the same name".into()),
+                    ),
+                },
                 Some("tree") => match v.scalar().filter(|_| !v.is_null()) {
                     Some(t) => tree = Some((t.to_string(), self.l(v))),
                     None => self.diags.err(
@@ -367,7 +381,17 @@ impl<C: 'static> Compiler<'_, C> {
                                     .err(&self.l(pk), "remapped ports are key names", None);
                                 continue;
                             };
-                            let val = match key_ref(pv) {
+                            let val = if is_same_name(pv) {
+                                // `{=}`: the parent's key of the same name.
+                                match key_ref_named(inner) {
+                                    Ok(r) => PortVal::Ref(r),
+                                    Err(e) => {
+                                        self.diags.err(&self.l(pk), e, None);
+                                        continue;
+                                    }
+                                }
+                            } else {
+                                match key_ref(pv) {
                                 Err(e) => {
                                     self.diags.err(&self.l(pv), e, None);
                                     continue;
@@ -384,6 +408,7 @@ impl<C: 'static> Compiler<'_, C> {
                                         continue;
                                     }
                                 },
+                                }
                             };
                             remap.push((inner.to_string(), val, self.l(pk)));
                         }
@@ -399,11 +424,11 @@ impl<C: 'static> Compiler<'_, C> {
                     ),
                 },
                 Some(other) => {
-                    let hint = closest(other, ["tree", "name", "ports"])
+                    let hint = closest(other, ["tree", "name", "ports", "_autoremap"])
                         .map(|c| format!("did you mean `{c}`?"));
                     self.diags.err(
                         &self.l(k),
-                        format!("`subtree` has no field `{other}` (fields: tree, name, ports)"),
+                        format!("`subtree` has no field `{other}` (fields: tree, name, ports, _autoremap)"),
                         hint.or(Some("remapped keys go under `ports:`".into())),
                     );
                 }
@@ -423,6 +448,7 @@ impl<C: 'static> Compiler<'_, C> {
                 tree,
                 tree_loc,
                 remap,
+                autoremap,
             },
             ports: vec![],
             children: vec![],

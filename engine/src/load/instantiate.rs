@@ -33,6 +33,9 @@ struct Scope {
     prefix: String,
     keys: HashMap<String, SlotId>,
     used: HashSet<String>,
+    /// `_autoremap: true`: keys not remapped (and not starting with `_`) are the parent
+    /// scope's keys of the same name.
+    autoremap_to: Option<usize>,
 }
 
 pub(crate) struct Instantiator<'a, C> {
@@ -71,6 +74,7 @@ impl<'a, C: 'static> Instantiator<'a, C> {
                 prefix: String::new(),
                 keys: HashMap::new(),
                 used: HashSet::new(),
+                autoremap_to: None,
             }],
             too_big: false,
         }
@@ -81,6 +85,20 @@ impl<'a, C: 'static> Instantiator<'a, C> {
         if let Some(s) = self.scopes[scope].keys.get(key) {
             return *s;
         }
+        // BehaviorTree.CPP's auto-remapping skips private keys (`_name`).
+        if let Some(parent) = self.scopes[scope].autoremap_to
+            && !key.starts_with('_')
+        {
+            let s = self.slot(parent, key);
+            self.scopes[scope].keys.insert(key.to_string(), s);
+            return s;
+        }
+        self.local_slot(scope, key)
+    }
+
+    /// A new slot private to `scope` (never auto-remapped).
+    fn local_slot(&mut self, scope: usize, key: &str) -> SlotId {
+        self.scopes[scope].used.insert(key.to_string());
         let prefix = &self.scopes[scope].prefix;
         let name: Rc<str> = if prefix.is_empty() {
             Rc::from(key)
@@ -160,7 +178,12 @@ impl<'a, C: 'static> Instantiator<'a, C> {
         }
         let kind = match &d.what {
             What::Invalid => Kind::AlwaysFailure,
-            What::SubTree { tree, remap, .. } => {
+            What::SubTree {
+                tree,
+                remap,
+                autoremap,
+                ..
+            } => {
                 let Some(def) = self.defs.get(tree) else {
                     return id;
                 };
@@ -169,6 +192,7 @@ impl<'a, C: 'static> Instantiator<'a, C> {
                     prefix: path.to_string(),
                     keys: HashMap::new(),
                     used: HashSet::new(),
+                    autoremap_to: autoremap.then_some(scope),
                 });
                 for (k, v, at) in remap {
                     match v {
@@ -177,7 +201,7 @@ impl<'a, C: 'static> Instantiator<'a, C> {
                             self.scopes[inner].keys.insert(k.clone(), s);
                         }
                         PortVal::Literal(x) => {
-                            let s = self.slot(inner, k);
+                            let s = self.local_slot(inner, k);
                             self.scopes[inner].used.remove(k);
                             self.usage[s.0 as usize].writers.push((
                                 x.port_type(),

@@ -21,9 +21,43 @@ fn valid_key(k: &str) -> bool {
         && k.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
 }
 
+/// True for the remap shorthand `{=}` (quoted, or unquoted: a one-entry mapping `= : null`).
+pub(crate) fn is_same_name(node: &YNode) -> bool {
+    match &node.kind {
+        YKind::Scalar { text, .. } => {
+            let t = text.trim();
+            t.strip_prefix('{')
+                .and_then(|r| r.strip_suffix('}'))
+                .is_some_and(|i| i.trim() == "=")
+        }
+        YKind::Map(m) => m.len() == 1 && m[0].1.is_null() && m[0].0.scalar() == Some("="),
+        _ => false,
+    }
+}
+
+/// The reference `{=}` stands for in the subtree port `port`: the key of the same name.
+pub(crate) fn key_ref_named(port: &str) -> Result<KeyRef, String> {
+    if valid_key(port) {
+        Ok(KeyRef {
+            key: port.to_string(),
+            root: false,
+        })
+    } else {
+        Err(format!(
+            "`{{=}}` remaps `{port}` to the parent key of the same name, but `{port}` is not a valid blackboard key (letters, digits and `_`, not starting with a digit)"
+        ))
+    }
+}
+
 /// Reads `"{key}"` / `"{@key}"`, or the unquoted `{key}` (which YAML parses as a one-entry
 /// mapping with a null value). `Ok(None)` if the node is not a reference at all.
 pub(crate) fn key_ref(node: &YNode) -> Result<Option<KeyRef>, String> {
+    if is_same_name(node) {
+        return Err(
+            "`{=}` (the key named like the port) is only for subtree `ports:`; write \"{key}\" here"
+                .into(),
+        );
+    }
     let inner = match &node.kind {
         YKind::Scalar { text, .. } => {
             let t = text.trim();

@@ -1,0 +1,4 @@
+blackboard: {goal: 1}
+trees:
+  Main:
+    check: {key: "{=}", value: 1}

@@ -1,0 +1,1 @@
+loop_int: {value: "{v}", child: always_success}

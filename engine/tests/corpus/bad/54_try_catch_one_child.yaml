@@ -1,0 +1,1 @@
+try_catch: [always_success]

@@ -1,0 +1,6 @@
+main_tree: Main
+trees:
+  Main:
+    subtree: {tree: Sub, autoremap: true}
+  Sub:
+    always_success
