@@ -176,8 +176,8 @@ impl<C: 'static> Registry<C> {
             for p in ports {
                 let def = match &p.default {
                     crate::ports::PortDefault::Required => "required".to_string(),
-                    crate::ports::PortDefault::Value(v) => format!("default {v}"),
-                    crate::ports::PortDefault::Key(k) => format!("default {{{k}}}"),
+                    crate::ports::PortDefault::Value(v) => format!("default: {v}"),
+                    crate::ports::PortDefault::Key(k) => format!("default: {{{k}}}"),
                 };
                 let _ = writeln!(
                     out,
@@ -208,8 +208,13 @@ impl<C: 'static> Registry<C> {
                 );
                 let _ = writeln!(
                     out,
-                    "    {:<12} {:<5} {:<22} {:<16} remapping: inner key -> \"{{outer_key}}\" or a literal",
-                    "ports", "in", "map", "default {}"
+                    "    {:<12} {:<5} {:<22} {:<16} remapping: inner key -> \"{{outer_key}}\", \"{{=}}\" (same name) or a literal",
+                    "ports", "in", "map", "default: {}"
+                );
+                let _ = writeln!(
+                    out,
+                    "    {:<12} {:<5} {:<22} {:<16} true: keys not under `ports` (and not `_private`) are the parent's",
+                    "_autoremap", "in", "bool", "default: false"
                 );
             }
             let _ = writeln!(out);

@@ -263,3 +263,28 @@ trees:
         "{e}"
     );
 }
+
+#[test]
+fn list_nodes_shows_every_port_default() {
+    let r = registry();
+    let text = r.describe();
+    let line = |node: &str, port: &str| -> String {
+        let start = text
+            .find(&format!("\n{node}  ["))
+            .unwrap_or_else(|| panic!("{node} listed"));
+        text[start + 1..]
+            .lines()
+            .skip(1)
+            .take_while(|l| l.starts_with("    "))
+            .find(|l| l.trim_start().starts_with(port))
+            .unwrap_or_else(|| panic!("{node}.{port} listed"))
+            .to_string()
+    };
+    assert!(line("parallel", "failure_count").contains("default: 1"));
+    assert!(line("parallel_all", "max_failures").contains("default: 1"));
+    assert!(line("try_catch", "catch_on_halt").contains("default: false"));
+    assert!(line("loop_int", "if_empty").contains("default: success"));
+    assert!(line("loop_int", "queue").contains("required"));
+    assert!(line("subtree", "_autoremap").contains("default: false"));
+    assert!(line("scale_force", "scale").contains("default: 1"));
+}
