@@ -44,10 +44,12 @@ fn parse(part: &str, elem: PortType) -> Result<Value, String> {
     }
 }
 
-/// The queue a value stands for: a list, a `;`-separated string, or a single value.
+/// The queue a value stands for: a list, a `;`-separated string, or a single value (a vec3,
+/// which is how a literal list of three numbers is typed, is a queue of three floats).
 pub(crate) fn queue_of(v: &Value, elem: PortType) -> Result<Rc<[Value]>, String> {
     match v {
         Value::List(l) => l.iter().map(|e| element(e, elem)).collect(),
+        Value::Vec3(x) => x.iter().map(|e| element(&Value::Float(*e), elem)).collect(),
         Value::Str(s) if s.is_empty() => Ok(Rc::from(Vec::new())),
         Value::Str(s) => s.split(';').map(|p| parse(p, elem)).collect(),
         other => Ok(Rc::from(vec![element(other, elem)?])),
