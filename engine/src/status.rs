@@ -5,9 +5,12 @@ use std::fmt;
 /// The status of a node: what its last tick returned, or `Idle` between runs.
 ///
 /// `tick` returns one of `Running`, `Success`, `Failure` or `Skipped`; `Idle` is the state of a
-/// node that has not been ticked since it was last reset or halted. `Skipped` is produced only by
-/// `run_once` (with `then_skip: true`, as BehaviorTree.CPP's `RunOnce`); the controls treat it as
-/// BehaviorTree.CPP v4 does (a sequence moves past it, a parallel counts it separately).
+/// node that has not been ticked since it was last reset or halted. `Skipped` is returned by
+/// `run_once` (with `then_skip: true`, as BehaviorTree.CPP's `RunOnce`), `skip_unless_updated`,
+/// a loop with `if_empty: skipped`, and controls all of whose children skipped; the controls
+/// treat it as BehaviorTree.CPP v4 does (a sequence moves past it, a parallel counts it
+/// separately). As in BehaviorTree.CPP, a node that returns `Skipped` keeps its status (it
+/// is never stored as a node's status).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum Status {
     /// Not ticked since the last reset or halt.
