@@ -60,6 +60,11 @@ impl<C> Tree<C> {
     /// `n` = skipped count, `flag` = in the catch child.
     pub(super) fn tick_try_catch(&mut self, id: usize, user: &mut C) -> Status {
         let count = self.nodes[id].count as usize;
+        if count < 2 {
+            // The loader refuses this; never index past the children.
+            self.warn_node(id, "try_catch needs 2 or more children");
+            return Status::Failure;
+        }
         let try_count = count - 1;
         if self.nodes[id].status == Status::Idle {
             self.nodes[id].n = 0;
