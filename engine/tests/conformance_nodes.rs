@@ -248,6 +248,8 @@ trees:
       - check: {key: "{x}", value: 1}
       - unset_blackboard: {key: "{x}"}
       - inverter: {child: {check: {key: "{x}", value: 1}}}
+      # src/actions/updated_action.cpp: an entry that does not exist is not updated.
+      - inverter: {child: {was_entry_updated: {entry: "{x}"}}}
 "#,
     );
     assert_eq!(tree.tick(0.0, &mut common::Log::new()), Status::Success);
