@@ -67,6 +67,9 @@ impl<C, F: FnMut(&mut TickCtx<'_, C>) -> Status> Leaf<C> for FnLeaf<F> {
     fn on_running(&mut self, ctx: &mut TickCtx<'_, C>) -> Status {
         (self.0)(ctx)
     }
+    fn is_sync(&self) -> bool {
+        true
+    }
 }
 
 impl<C: 'static> Registry<C> {
@@ -127,7 +130,9 @@ impl<C: 'static> Registry<C> {
     }
 
     /// Registers a synchronous leaf (a condition or an instant action): `make` builds, per
-    /// instance, a closure called on every tick that returns `Success` or `Failure`.
+    /// instance, a closure called on every tick that returns `Success` or `Failure`. As
+    /// BehaviorTree.CPP's `SyncActionNode` / `ConditionNode`, it runs every time it is ticked,
+    /// even if it finished on an earlier tick and was not reset since.
     pub fn register_sync<F>(
         &mut self,
         spec: LeafSpec,
@@ -171,8 +176,8 @@ impl<C: 'static> Registry<C> {
             for p in ports {
                 let def = match &p.default {
                     crate::ports::PortDefault::Required => "required".to_string(),
-                    crate::ports::PortDefault::Value(v) => format!("default {v}"),
-                    crate::ports::PortDefault::Key(k) => format!("default {{{k}}}"),
+                    crate::ports::PortDefault::Value(v) => format!("default: {v}"),
+                    crate::ports::PortDefault::Key(k) => format!("default: {{{k}}}"),
                 };
                 let _ = writeln!(
                     out,
@@ -203,8 +208,13 @@ impl<C: 'static> Registry<C> {
                 );
                 let _ = writeln!(
                     out,
-                    "    {:<12} {:<5} {:<22} {:<16} remapping: inner key -> \"{{outer_key}}\" or a literal",
-                    "ports", "in", "map", "default {}"
+                    "    {:<12} {:<5} {:<22} {:<16} remapping: inner key -> \"{{outer_key}}\", \"{{=}}\" (same name) or a literal",
+                    "ports", "in", "map", "default: {}"
+                );
+                let _ = writeln!(
+                    out,
+                    "    {:<12} {:<5} {:<22} {:<16} true: keys not under `ports` (and not `_private`) are the parent's",
+                    "_autoremap", "in", "bool", "default: false"
                 );
             }
             let _ = writeln!(out);

@@ -11,7 +11,7 @@ use crate::load::diag::Loc;
 use crate::ports::Binding;
 use crate::status::Status;
 use crate::trace::{Cause, TraceBuffer, TraceEvent};
-use crate::value::Value;
+use crate::value::{PortType, Value};
 
 /// Comparison of the `check` leaf.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -28,13 +28,22 @@ pub(crate) enum CmpOp {
 #[derive(Debug)]
 pub(crate) enum Kind {
     Sequence,
+    AsyncSequence,
     SequenceWithMemory,
     ReactiveSequence,
     Fallback,
+    AsyncFallback,
     ReactiveFallback,
     Parallel {
         success: i64,
         failure: i64,
+    },
+    ParallelAll {
+        /// Failure threshold as given (negative = counted from all children).
+        max_failures: i64,
+    },
+    TryCatch {
+        catch_on_halt: bool,
     },
     IfThenElse,
     WhileDoElse,
@@ -61,6 +70,23 @@ pub(crate) enum Kind {
         then_skip: bool,
     },
     KeepRunningUntilFailure,
+    Loop {
+        /// A literal queue (already a list of `elem`) or a slot holding a list or a string.
+        queue: Binding,
+        /// Where each value is written.
+        value: SlotId,
+        /// Element type.
+        elem: PortType,
+        /// Returned when the queue is empty.
+        if_empty: Status,
+        /// The queue of the current run (`n` is the position of its next value).
+        current: Option<Rc<[Value]>>,
+    },
+    EntryUpdated {
+        entry: SlotId,
+        /// `Skipped` (skip_unless_updated) or `Running` (wait_value_update).
+        if_not_updated: Status,
+    },
     SubTree,
     AlwaysSuccess,
     AlwaysFailure,
@@ -79,8 +105,17 @@ pub(crate) enum Kind {
     Wait {
         seconds: Binding,
     },
+    Unset {
+        key: SlotId,
+    },
+    WasEntryUpdated {
+        entry: SlotId,
+    },
     Leaf {
         index: u32,
+        /// Synchronous (`register_sync`): run on every tick, as BehaviorTree.CPP's
+        /// `SyncActionNode` / `ConditionNode`.
+        sync: bool,
     },
 }
 
@@ -161,7 +196,9 @@ impl<C> std::fmt::Debug for Tree<C> {
 }
 
 impl<C> Tree<C> {
-    /// Ticks the root once at simulation time `now_s` (s) and returns its status.
+    /// Ticks the root once at simulation time `now_s` (s) and returns its status. As
+    /// BehaviorTree.CPP's `tickRoot`, a root that returns success or failure is then reset to
+    /// idle (traced as a `reset`), so ticking again starts a new run.
     pub fn tick(&mut self, now_s: f64, user: &mut C) -> Status {
         self.tick_no += 1;
         self.now_s = now_s;
@@ -171,7 +208,13 @@ impl<C> Tree<C> {
         if self.nodes.is_empty() {
             return Status::Failure;
         }
-        self.tick_node(0, user)
+        let s = self.tick_node(0, user);
+        // BehaviorTree.CPP `Tree::tickRoot`: a root that completed is reset to idle, so the
+        // next tick starts a fresh run of it (a root leaf is started again, not replayed).
+        if s.is_completed() {
+            self.set_status(0, Status::Idle, Cause::Reset);
+        }
+        s
     }
 
     /// Halts every running node (each running leaf's `on_halted` runs once) and resets the tree
@@ -182,9 +225,10 @@ impl<C> Tree<C> {
         }
     }
 
-    /// Status of the root after the last tick.
+    /// What the root returned on the last tick (`Idle` before the first tick). A root that
+    /// completed is itself idle again (see [`Tree::tick`]); this is its result.
     pub fn root_status(&self) -> Status {
-        self.nodes.first().map_or(Status::Idle, |n| n.status)
+        self.returned.first().copied().unwrap_or(Status::Idle)
     }
 
     /// Number of nodes (subtree instances expanded).
@@ -280,7 +324,11 @@ impl<C> Tree<C> {
         self.visited[id] = self.tick_no;
         let s = self.exec(id, user);
         self.returned[id] = s;
-        self.set_status(id, s, Cause::Tick);
+        // "Preserve the IDLE state if skipped, but communicate SKIPPED to parent"
+        // (BehaviorTree.CPP `TreeNode::executeTick`): a skipped node keeps its status.
+        if s != Status::Skipped {
+            self.set_status(id, s, Cause::Tick);
+        }
         s
     }
 

@@ -40,20 +40,35 @@ impl<C> Tree<C> {
                 }
             },
         };
+        if self.write_slot(id, key, v) {
+            Status::Success
+        } else {
+            Status::Failure
+        }
+    }
+
+    /// Writes `v` into `slot` for node `id`, tracing the write; false (and a warning) if the
+    /// slot's type refuses it.
+    pub(super) fn write_slot(
+        &mut self,
+        id: usize,
+        slot: crate::blackboard::SlotId,
+        v: crate::value::Value,
+    ) -> bool {
         if self.trace.enabled {
             self.trace.push(TraceEvent::Write {
                 tick: self.tick_no,
                 time_s: self.now_s,
-                slot: key,
+                slot,
                 value: v.clone(),
             });
         }
-        tracing::debug!(target: "haul_engine::trace", tick = self.tick_no, t = self.now_s, key = self.bb.name(key), value = %v, "write");
-        match self.bb.store(key, v) {
-            Ok(()) => Status::Success,
+        tracing::debug!(target: "haul_engine::trace", tick = self.tick_no, t = self.now_s, key = self.bb.name(slot), value = %v, "write");
+        match self.bb.store(slot, v) {
+            Ok(()) => true,
             Err(e) => {
                 self.warn_node(id, &e);
-                Status::Failure
+                false
             }
         }
     }
@@ -123,10 +138,18 @@ impl<C> Tree<C> {
         }
     }
 
-    /// A registered leaf, as `StatefulActionNode::tick`.
-    pub(super) fn tick_leaf(&mut self, id: usize, index: usize, user: &mut C) -> Status {
+    /// A registered leaf: a stateful one as `StatefulActionNode::tick` (a finished status is
+    /// returned again until the leaf is reset), a synchronous one as `SyncActionNode` (run on
+    /// every tick).
+    pub(super) fn tick_leaf(
+        &mut self,
+        id: usize,
+        index: usize,
+        sync: bool,
+        user: &mut C,
+    ) -> Status {
         let prev = self.nodes[id].status;
-        if !matches!(prev, Status::Idle | Status::Running) {
+        if !sync && !matches!(prev, Status::Idle | Status::Running) {
             return prev;
         }
         let mut ctx = TickCtx {
@@ -138,7 +161,7 @@ impl<C> Tree<C> {
             bindings: &self.leaf_bindings[index],
         };
         let leaf = &mut self.leaves[index];
-        let s = if prev == Status::Idle {
+        let s = if sync || prev == Status::Idle {
             leaf.on_start(&mut ctx)
         } else {
             leaf.on_running(&mut ctx)

@@ -33,6 +33,9 @@ struct Scope {
     prefix: String,
     keys: HashMap<String, SlotId>,
     used: HashSet<String>,
+    /// `_autoremap: true`: keys not remapped (and not starting with `_`) are the parent
+    /// scope's keys of the same name.
+    autoremap_to: Option<usize>,
 }
 
 pub(crate) struct Instantiator<'a, C> {
@@ -71,6 +74,7 @@ impl<'a, C: 'static> Instantiator<'a, C> {
                 prefix: String::new(),
                 keys: HashMap::new(),
                 used: HashSet::new(),
+                autoremap_to: None,
             }],
             too_big: false,
         }
@@ -81,6 +85,20 @@ impl<'a, C: 'static> Instantiator<'a, C> {
         if let Some(s) = self.scopes[scope].keys.get(key) {
             return *s;
         }
+        // BehaviorTree.CPP's auto-remapping skips private keys (`_name`).
+        if let Some(parent) = self.scopes[scope].autoremap_to
+            && !key.starts_with('_')
+        {
+            let s = self.slot(parent, key);
+            self.scopes[scope].keys.insert(key.to_string(), s);
+            return s;
+        }
+        self.local_slot(scope, key)
+    }
+
+    /// A new slot private to `scope` (never auto-remapped).
+    fn local_slot(&mut self, scope: usize, key: &str) -> SlotId {
+        self.scopes[scope].used.insert(key.to_string());
         let prefix = &self.scopes[scope].prefix;
         let name: Rc<str> = if prefix.is_empty() {
             Rc::from(key)
@@ -160,7 +178,12 @@ impl<'a, C: 'static> Instantiator<'a, C> {
         }
         let kind = match &d.what {
             What::Invalid => Kind::AlwaysFailure,
-            What::SubTree { tree, remap, .. } => {
+            What::SubTree {
+                tree,
+                remap,
+                autoremap,
+                ..
+            } => {
                 let Some(def) = self.defs.get(tree) else {
                     return id;
                 };
@@ -169,6 +192,7 @@ impl<'a, C: 'static> Instantiator<'a, C> {
                     prefix: path.to_string(),
                     keys: HashMap::new(),
                     used: HashSet::new(),
+                    autoremap_to: autoremap.then_some(scope),
                 });
                 for (k, v, at) in remap {
                     match v {
@@ -177,7 +201,7 @@ impl<'a, C: 'static> Instantiator<'a, C> {
                             self.scopes[inner].keys.insert(k.clone(), s);
                         }
                         PortVal::Literal(x) => {
-                            let s = self.slot(inner, k);
+                            let s = self.local_slot(inner, k);
                             self.scopes[inner].used.remove(k);
                             self.usage[s.0 as usize].writers.push((
                                 x.port_type(),
@@ -229,10 +253,12 @@ impl<'a, C: 'static> Instantiator<'a, C> {
                         specs: &spec.ports,
                     }) {
                         Ok(leaf) => {
+                            let sync = leaf.is_sync();
                             self.leaves.push(leaf);
                             self.leaf_bindings.push(binds.into_boxed_slice());
                             Kind::Leaf {
                                 index: (self.leaves.len() - 1) as u32,
+                                sync,
                             }
                         }
                         Err(e) => {
@@ -286,6 +312,55 @@ impl<'a, C: 'static> Instantiator<'a, C> {
         match name {
             "sequence" => Kind::Sequence,
             "sequence_with_memory" => Kind::SequenceWithMemory,
+            "async_sequence" => Kind::AsyncSequence,
+            "async_fallback" => Kind::AsyncFallback,
+            "parallel_all" => Kind::ParallelAll {
+                max_failures: int(0),
+            },
+            "try_catch" => Kind::TryCatch {
+                catch_on_halt: matches!(lit(0), Some(Value::Bool(true))),
+            },
+            "loop_int" | "loop_double" | "loop_bool" | "loop_string" => {
+                let elem = match name {
+                    "loop_int" => PortType::Int,
+                    "loop_double" => PortType::Float,
+                    "loop_bool" => PortType::Bool,
+                    _ => PortType::String,
+                };
+                let if_empty = match lit(1) {
+                    Some(Value::Str(s)) => Status::from_name(&s).unwrap_or(Status::Success),
+                    _ => Status::Success,
+                };
+                match at(2) {
+                    Binding::Slot(value) => Kind::Loop {
+                        queue: at(0),
+                        value,
+                        elem,
+                        if_empty,
+                        current: None,
+                    },
+                    Binding::Literal(_) => Kind::AlwaysFailure,
+                }
+            }
+            "unset_blackboard" => match at(0) {
+                Binding::Slot(key) => Kind::Unset { key },
+                Binding::Literal(_) => Kind::AlwaysFailure,
+            },
+            "was_entry_updated" => match at(0) {
+                Binding::Slot(entry) => Kind::WasEntryUpdated { entry },
+                Binding::Literal(_) => Kind::AlwaysFailure,
+            },
+            "skip_unless_updated" | "wait_value_update" => match at(0) {
+                Binding::Slot(entry) => Kind::EntryUpdated {
+                    entry,
+                    if_not_updated: if name == "skip_unless_updated" {
+                        Status::Skipped
+                    } else {
+                        Status::Running
+                    },
+                },
+                Binding::Literal(_) => Kind::AlwaysFailure,
+            },
             "reactive_sequence" => Kind::ReactiveSequence,
             "fallback" => Kind::Fallback,
             "reactive_fallback" => Kind::ReactiveFallback,
