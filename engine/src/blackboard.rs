@@ -30,6 +30,12 @@ impl Blackboard {
         SlotId((self.values.len() - 1) as u32)
     }
 
+    /// Adds a key of type `ty`, optionally with a value (for free-standing blackboards, such as
+    /// those [`crate::script::compile`] runs on); trees build their own.
+    pub fn define(&mut self, name: &str, ty: PortType, init: Option<Value>) -> SlotId {
+        self.add_slot(Rc::from(name), ty, init)
+    }
+
     pub(crate) fn set_type(&mut self, slot: SlotId, ty: PortType) {
         self.types[slot.0 as usize] = ty;
     }

@@ -26,6 +26,7 @@ mod load;
 mod names;
 mod ports;
 mod registry;
+pub mod script;
 mod status;
 mod trace;
 mod tree;
