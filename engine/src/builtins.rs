@@ -152,6 +152,24 @@ fn check() -> Vec<PortSpec> {
         PortSpec::input("value", PortType::Any, "literal to compare with"),
     ]
 }
+fn code() -> Vec<PortSpec> {
+    vec![PortSpec::input(
+        "code",
+        PortType::String,
+        "a script (`docs/tree-authoring.md`, \"Scripts and pre/post conditions\")",
+    )]
+}
+fn precondition() -> Vec<PortSpec> {
+    vec![
+        PortSpec::input("if", PortType::String, "a script: the condition to start the child"),
+        PortSpec::input(
+            "else",
+            PortType::Enum(&["failure", "success", "running", "skipped"]),
+            "the status returned while the condition is false",
+        )
+        .with_default(Value::Str("failure".into())),
+    ]
+}
 fn wait() -> Vec<PortSpec> {
     vec![PortSpec::input(
         "seconds",
@@ -294,6 +312,13 @@ pub static BUILTINS: &[BuiltinSpec] = &[
         "Runs the child to completion once; later runs skip it (or repeat its result)."
     ),
     b!(
+        "precondition",
+        "decorator",
+        One,
+        precondition,
+        "Ticks the child if the `if` script holds (checked until the child starts), else returns `else`."
+    ),
+    b!(
         "keep_running_until_failure",
         "decorator",
         One,
@@ -322,6 +347,20 @@ pub static BUILTINS: &[BuiltinSpec] = &[
         None,
         check,
         "Succeeds if `key op value` holds, fails otherwise (or if the key is unset)."
+    ),
+    b!(
+        "script",
+        "leaf",
+        None,
+        code,
+        "Runs the `code` script (assignments to keys); succeeds, or fails if the script fails."
+    ),
+    b!(
+        "script_condition",
+        "leaf",
+        None,
+        code,
+        "Succeeds if the `code` script is true, fails otherwise."
     ),
     b!(
         "wait",

@@ -48,12 +48,15 @@ impl std::error::Error for RegistryError {}
 /// All leaf types a loader may instantiate, besides the built-ins.
 pub struct Registry<C> {
     pub(crate) entries: Vec<(LeafSpec, LeafFactory<C>)>,
+    /// Enum values scripts may name (BehaviorTree.CPP's `registerScriptingEnum`).
+    pub(crate) enums: Vec<(String, i64)>,
 }
 
 impl<C> Default for Registry<C> {
     fn default() -> Self {
         Registry {
             entries: Vec::new(),
+            enums: Vec::new(),
         }
     }
 }
@@ -139,6 +142,41 @@ impl<C: 'static> Registry<C> {
         self.register(spec, move |ports| {
             Ok(Box::new(FnLeaf(make(ports)?)) as Box<dyn Leaf<C>>)
         })
+    }
+
+    /// Registers an enum value that scripts may name, e.g. `("RED", 1)` (BehaviorTree.CPP's
+    /// `registerScriptingEnum`): in a script, the name is the int. Enum names are looked up
+    /// before blackboard keys, so a key of the same name cannot be read by scripts.
+    pub fn register_script_enum(&mut self, name: &str, value: i64) -> Result<(), RegistryError> {
+        let ident = name.starts_with(|c: char| c.is_ascii_alphabetic() || c == '_')
+            && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+        if !ident || name == "true" || name == "false" {
+            return Err(RegistryError(format!(
+                "script enum `{name}` is not a name (letters, digits and `_`, not `true`/`false`)"
+            )));
+        }
+        match self.enums.iter().find(|(n, _)| n == name) {
+            Some((_, v)) if *v != value => Err(RegistryError(format!(
+                "script enum `{name}` is already registered as {v}"
+            ))),
+            Some(_) => Ok(()),
+            None => {
+                self.enums.push((name.to_string(), value));
+                Ok(())
+            }
+        }
+    }
+
+    /// Registers several enum values (see [`Registry::register_script_enum`]).
+    pub fn register_script_enums(&mut self, values: &[(&str, i64)]) -> Result<(), RegistryError> {
+        values
+            .iter()
+            .try_for_each(|(n, v)| self.register_script_enum(n, *v))
+    }
+
+    /// The value of the script enum `name`, if registered.
+    pub fn script_enum(&self, name: &str) -> Option<i64> {
+        self.enums.iter().find(|(n, _)| n == name).map(|(_, v)| *v)
     }
 
     /// The spec of a registered leaf.

@@ -9,6 +9,7 @@ use crate::blackboard::{Blackboard, SlotId};
 use crate::leaf::Leaf;
 use crate::load::diag::Loc;
 use crate::ports::Binding;
+use crate::script::Program;
 use crate::status::Status;
 use crate::trace::{Cause, TraceBuffer, TraceEvent};
 use crate::value::Value;
@@ -79,6 +80,19 @@ pub(crate) enum Kind {
     Wait {
         seconds: Binding,
     },
+    /// `script`: runs program `prog` of [`Tree::scripts`].
+    Script {
+        prog: u32,
+    },
+    /// `script_condition`.
+    ScriptCondition {
+        prog: u32,
+    },
+    /// `precondition` (`flag` is BehaviorTree.CPP's `_children_running`).
+    Precondition {
+        prog: u32,
+        otherwise: Status,
+    },
     Leaf {
         index: u32,
     },
@@ -104,7 +118,17 @@ pub(crate) struct Node {
     pub(crate) flag: bool,
     /// Status remembered by run_once.
     pub(crate) memo: Status,
+    /// Index in [`Tree::conds`] of the node's pre/post-condition attributes, or [`NO_CONDS`].
+    pub(crate) conds: u32,
 }
+
+/// [`Node::conds`] of a node without attributes.
+pub(crate) const NO_CONDS: u32 = u32::MAX;
+
+/// A node's attributes: program indices in [`Tree::scripts`] (or [`NO_CONDS`]), in the order
+/// of `load::scripts::ATTRIBUTES`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Conds(pub(crate) [u32; 8]);
 
 impl Node {
     pub(crate) fn new(kind: Kind) -> Self {
@@ -119,6 +143,7 @@ impl Node {
             t0_s: 0.0,
             flag: false,
             memo: Status::Idle,
+            conds: NO_CONDS,
         }
     }
 }
@@ -140,6 +165,10 @@ pub struct Tree<C> {
     pub(crate) meta: Vec<NodeMeta>,
     pub(crate) leaves: Vec<Box<dyn Leaf<C>>>,
     pub(crate) leaf_bindings: Vec<Box<[Binding]>>,
+    /// Compiled scripts (script nodes and attributes).
+    pub(crate) scripts: Vec<Program>,
+    /// Attributes of the nodes that have some.
+    pub(crate) conds: Vec<Conds>,
     pub(crate) bb: Blackboard,
     pub(crate) trace: TraceBuffer,
     /// Tick number of the last visit of each node, and of its last halt.
@@ -278,7 +307,11 @@ impl<C> Tree<C> {
     /// Ticks one node and records its new status (BehaviorTree.CPP `executeTick`).
     pub(crate) fn tick_node(&mut self, id: usize, user: &mut C) -> Status {
         self.visited[id] = self.tick_no;
-        let s = self.exec(id, user);
+        let s = if self.nodes[id].conds == NO_CONDS {
+            self.exec(id, user)
+        } else {
+            self.exec_with_conditions(id, user)
+        };
         self.returned[id] = s;
         self.set_status(id, s, Cause::Tick);
         s
@@ -291,6 +324,9 @@ impl<C> Tree<C> {
             self.halted[id] = self.tick_no;
             self.halt_running(id, user);
             self.set_status(id, Status::Idle, Cause::Halt);
+            if self.nodes[id].conds != NO_CONDS {
+                self.run_on_halted(id);
+            }
         } else {
             self.set_status(id, Status::Idle, Cause::Reset);
         }

@@ -4,9 +4,11 @@
 //! `repeat` return `Running` between attempts of a child that finished synchronously; this
 //! engine does the same (one attempt or cycle per tick).
 
+mod conditions;
 mod controls;
 mod decorators;
 mod leaves;
+mod scripts;
 
 use crate::status::Status;
 use crate::tree::{Kind, Tree};
@@ -43,6 +45,9 @@ impl<C> Tree<C> {
             Kind::Set { .. } => self.tick_set(id),
             Kind::Check { .. } => self.tick_check(id),
             Kind::Wait { .. } => self.tick_wait(id),
+            Kind::Script { prog } => self.tick_script(id, prog),
+            Kind::ScriptCondition { prog } => self.tick_script_condition(id, prog),
+            Kind::Precondition { .. } => self.tick_precondition(id, user),
             Kind::Leaf { index } => self.tick_leaf(id, index as usize, user),
         }
     }

@@ -6,6 +6,7 @@ use std::rc::Rc;
 use super::diag::{Diags, Loc};
 use super::document::loc;
 use super::literal::{KeyRef, infer, key_ref, literal};
+use super::scripts::{self, Attrs, ScriptSrc};
 use super::yaml::{YKind, YNode};
 use crate::builtins::{self, BuiltinSpec, ChildCount};
 use crate::names::{closest, to_snake_case};
@@ -54,6 +55,10 @@ pub(crate) struct DNode {
     /// Ports in declaration order (registered leaves and built-ins).
     pub(crate) ports: Vec<DPort>,
     pub(crate) children: Vec<DNode>,
+    /// The script of `script`, `script_condition` (`code`) and `precondition` (`if`).
+    pub(crate) script: Option<ScriptSrc>,
+    /// Pre/post-condition attributes, if any.
+    pub(crate) attrs: Option<Box<Attrs>>,
 }
 
 pub(crate) struct Compiler<'a, C> {
@@ -77,6 +82,8 @@ impl<C: 'static> Compiler<'_, C> {
             what: What::Invalid,
             ports: vec![],
             children: vec![],
+            script: None,
+            attrs: None,
         }
     }
 
@@ -146,6 +153,7 @@ impl<C: 'static> Compiler<'_, C> {
             };
         // Split the body into name, children and ports.
         let mut name = None;
+        let mut attrs = None;
         let mut child_nodes: Vec<&YNode> = Vec::new();
         let mut port_nodes: Vec<(&str, &YNode, &YNode)> = Vec::new();
         match body.map(|b| &b.kind) {
@@ -187,6 +195,7 @@ impl<C: 'static> Compiler<'_, C> {
                         "child" => {
                             child_nodes.push(v);
                         }
+                        _ if scripts::attribute(self.diags, &self.file, &mut attrs, k, key, v) => {}
                         _ => port_nodes.push((key, k, v)),
                     }
                 }
@@ -235,8 +244,11 @@ impl<C: 'static> Compiler<'_, C> {
             what,
             ports,
             children,
+            script: None,
+            attrs,
         };
         self.builtin_rules(&mut d, &port_nodes);
+        self.script_port(&mut d, &port_nodes);
         d
     }
 
@@ -346,6 +358,7 @@ impl<C: 'static> Compiler<'_, C> {
         };
         let mut tree = None;
         let mut name = None;
+        let mut attrs = None;
         let mut remap = Vec::new();
         for (k, v) in m {
             match k.scalar() {
@@ -397,6 +410,8 @@ impl<C: 'static> Compiler<'_, C> {
                         None,
                     ),
                 },
+                Some(other)
+                    if scripts::attribute(self.diags, &self.file, &mut attrs, k, other, v) => {}
                 Some(other) => {
                     let hint = closest(other, ["tree", "name", "ports"])
                         .map(|c| format!("did you mean `{c}`?"));
@@ -425,6 +440,38 @@ impl<C: 'static> Compiler<'_, C> {
             },
             ports: vec![],
             children: vec![],
+            script: None,
+            attrs,
+        }
+    }
+}
+
+impl<C: 'static> Compiler<'_, C> {
+    /// Parses the script port of `script`, `script_condition` (`code`) and `precondition`
+    /// (`if`): a literal written in the tree.
+    fn script_port(&mut self, d: &mut DNode, given: &[(&str, &YNode, &YNode)]) {
+        let What::Builtin(b) = d.what else { return };
+        let port = match b.name {
+            "script" | "script_condition" => "code",
+            "precondition" => "if",
+            _ => return,
+        };
+        let Some((_, _, v)) = given.iter().find(|(k, _, _)| *k == port) else {
+            d.what = What::Invalid;
+            return;
+        };
+        if matches!(key_ref(v), Ok(Some(_))) {
+            self.diags.err(
+                &self.l(v),
+                format!("`{port}` of `{}` is a script written in the tree, not a `{{key}}`", b.name),
+                Some("scripts read keys by name: `code: \"x > 3\"`".into()),
+            );
+            d.what = What::Invalid;
+            return;
+        }
+        match scripts::parse_scalar(self.diags, &self.file, v, &format!("`{port}` of `{}`", b.name)) {
+            Some(s) => d.script = Some(s),
+            None => d.what = What::Invalid,
         }
     }
 }

@@ -8,6 +8,9 @@ use std::rc::Rc;
 use super::compile::{DNode, DPort, PortVal, What};
 use super::diag::{Diags, Loc};
 use super::literal::KeyRef;
+use super::script_flow::{Pending, pass1, pass2};
+use super::scripts::{ATTRIBUTES, FIRST_POST, ScriptSrc};
+use crate::script::Resolved;
 use crate::blackboard::{Blackboard, SlotId};
 use crate::leaf::Leaf;
 use crate::names::closest;
@@ -15,7 +18,7 @@ use crate::ports::{Binding, PortDir, PortIndex};
 use crate::registry::Registry;
 use crate::status::Status;
 use crate::trace::TraceBuffer;
-use crate::tree::{CmpOp, Kind, Node, NodeMeta, Tree};
+use crate::tree::{CmpOp, Conds, Kind, NO_CONDS, Node, NodeMeta, Tree};
 use crate::value::{PortType, Value};
 
 /// Most nodes in one instantiated tree (subtrees expanded).
@@ -48,6 +51,11 @@ pub(crate) struct Instantiator<'a, C> {
     usage: Vec<Usage>,
     scopes: Vec<Scope>,
     too_big: bool,
+    /// Scripts after pass 1, in program-index order.
+    pending: Vec<Pending>,
+    /// Script writes with `=` / `op=`: the key must be created by something else.
+    existing: Vec<(SlotId, Loc, &'static str)>,
+    conds: Vec<Conds>,
 }
 
 impl<'a, C: 'static> Instantiator<'a, C> {
@@ -73,7 +81,34 @@ impl<'a, C: 'static> Instantiator<'a, C> {
                 used: HashSet::new(),
             }],
             too_big: false,
+            pending: vec![],
+            existing: vec![],
+            conds: vec![],
         }
+    }
+
+    /// Pass 1 of a script of a node in `scope`: its names resolved, its reads and writes added
+    /// to the flow checks. Returns its program index.
+    fn script(&mut self, scope: usize, src: &ScriptSrc, cond: bool, what: String) -> u32 {
+        let registry = self.registry;
+        let (names, facts) = pass1(src, &mut |name, root| match registry.script_enum(name) {
+            Some(v) => Resolved::Enum(v),
+            None => Resolved::Slot(self.slot(if root { 0 } else { scope }, name)),
+        });
+        for (s, at) in facts.reads {
+            self.usage[s.0 as usize].readers.push((PortType::Any, at));
+        }
+        for (s, ty, at, lit) in facts.writes {
+            self.usage[s.0 as usize].writers.push((ty, at, lit));
+        }
+        self.existing.extend(facts.existing);
+        self.pending.push(Pending {
+            src: src.clone(),
+            names,
+            cond,
+            what,
+        });
+        (self.pending.len() - 1) as u32
     }
 
     fn slot(&mut self, scope: usize, key: &str) -> SlotId {
@@ -215,7 +250,7 @@ impl<'a, C: 'static> Instantiator<'a, C> {
                     .iter()
                     .map(|p| self.bind(scope, p, written.as_ref()))
                     .collect();
-                self.builtin_kind(b.name, d, binds)
+                self.builtin_kind(b.name, d, binds, scope)
             }
             What::Leaf(i) => {
                 let (spec, factory) = &self.registry.entries[*i];
@@ -247,6 +282,16 @@ impl<'a, C: 'static> Instantiator<'a, C> {
                 }
             }
         };
+        if let (Some(attrs), false) = (&d.attrs, matches!(d.what, What::Invalid)) {
+            let mut c = [NO_CONDS; 8];
+            for (i, a) in attrs.iter().enumerate() {
+                if let Some(src) = a {
+                    c[i] = self.script(scope, src, i < FIRST_POST, format!("`{}`", ATTRIBUTES[i]));
+                }
+            }
+            self.conds.push(Conds(c));
+            self.nodes[id as usize].conds = (self.conds.len() - 1) as u32;
+        }
         let n = &mut self.nodes[id as usize];
         n.kind = kind;
         if matches!(
@@ -273,7 +318,7 @@ impl<'a, C: 'static> Instantiator<'a, C> {
         id
     }
 
-    fn builtin_kind(&mut self, name: &str, d: &DNode, b: Vec<Binding>) -> Kind {
+    fn builtin_kind(&mut self, name: &str, d: &DNode, b: Vec<Binding>, scope: usize) -> Kind {
         let lit = |i: usize| match b.get(i) {
             Some(Binding::Literal(v)) => Some(v.clone()),
             _ => None,
@@ -356,6 +401,24 @@ impl<'a, C: 'static> Instantiator<'a, C> {
                 }
             }
             "wait" => Kind::Wait { seconds: at(0) },
+            "script" | "script_condition" | "precondition" => {
+                let Some(src) = &d.script else {
+                    return Kind::AlwaysFailure;
+                };
+                let port = if name == "precondition" { "if" } else { "code" };
+                let prog = self.script(scope, src, name != "script", format!("`{port}` of `{name}`"));
+                match name {
+                    "script" => Kind::Script { prog },
+                    "script_condition" => Kind::ScriptCondition { prog },
+                    _ => Kind::Precondition {
+                        prog,
+                        otherwise: match lit(1) {
+                            Some(Value::Str(s)) => Status::from_name(&s).unwrap_or(Status::Failure),
+                            _ => Status::Failure,
+                        },
+                    },
+                }
+            }
             _ => Kind::AlwaysFailure,
         }
     }
@@ -431,6 +494,23 @@ impl<'a, C: 'static> Instantiator<'a, C> {
             };
             self.bb.set_type(slot, ty);
         }
+        for (slot, at, op) in &self.existing {
+            let by_existing = self.existing.iter().filter(|e| e.0 == *slot).count();
+            if self.usage[slot.0 as usize].writers.len() <= by_existing {
+                let name = self.bb.name(*slot).to_string();
+                self.diags.err(
+                    at,
+                    format!("`{op}` assigns the existing key `{name}`, but nothing creates it"),
+                    Some(format!("create it with `{name} := ...`, an output port or an initial value under `blackboard:`")),
+                );
+            }
+        }
+        let mut scripts = Vec::with_capacity(self.pending.len());
+        for p in &self.pending {
+            if let Some(prog) = pass2(p, &self.bb, self.diags) {
+                scripts.push(prog);
+            }
+        }
         if !self.diags.is_empty() {
             return None;
         }
@@ -447,6 +527,8 @@ impl<'a, C: 'static> Instantiator<'a, C> {
             meta: self.meta,
             leaves: self.leaves,
             leaf_bindings: self.leaf_bindings,
+            scripts,
+            conds: self.conds,
             bb: self.bb,
             trace: TraceBuffer::default(),
             visited: vec![0; n],

@@ -10,6 +10,8 @@ pub mod diag;
 pub(crate) mod document;
 pub(crate) mod instantiate;
 pub(crate) mod literal;
+pub(crate) mod script_flow;
+pub(crate) mod scripts;
 pub(crate) mod yaml;
 
 use std::collections::{HashMap, VecDeque};

@@ -27,9 +27,7 @@ pub use ast::{AssignOp, BinOp, CmpOp, Expr, Lit, Script, Span, UnOp};
 pub use eval::{EvalError, Program};
 pub use parse::{MAX_SCRIPT_LEN, ScriptError, parse};
 
-pub(crate) use eval::truthy;
 pub(crate) use lower::{Env, Resolved, lower};
-pub(crate) use types::Ty;
 
 use crate::blackboard::{Blackboard, SlotId};
 use crate::value::PortType;
