@@ -23,7 +23,9 @@ fn bench(c: &mut Criterion) {
 
     let reg: Registry<()> = Registry::new();
     let yaml = "blackboard: {a: 5}\ntrees:\n  Main:\n    script_condition: {code: 'a > 3'}\n";
-    let mut tree = Loader::new(&reg).load_str(yaml, "bench.yaml").expect("loads");
+    let mut tree = Loader::new(&reg)
+        .load_str(yaml, "bench.yaml")
+        .expect("loads");
     assert_eq!(tree.tick(0.0, &mut ()), Status::Success);
     let mut t = 0.0;
     c.bench_function("script_condition_tick", |b| {

@@ -161,7 +161,11 @@ fn code() -> Vec<PortSpec> {
 }
 fn precondition() -> Vec<PortSpec> {
     vec![
-        PortSpec::input("if", PortType::String, "a script: the condition to start the child"),
+        PortSpec::input(
+            "if",
+            PortType::String,
+            "a script: the condition to start the child",
+        ),
         PortSpec::input(
             "else",
             PortType::Enum(&["failure", "success", "running", "skipped"]),

@@ -62,21 +62,33 @@ fn script_condition_succeeds_when_true() {
     let yaml = "blackboard: {a: 5, name: bob}\ntrees:\n  Main:\n    sequence:\n      - script_condition: {code: 'a > 3 && name == \"bob\"'}\n";
     // (`"bob"` is not a script string: strings are single-quoted, so this one fails to load.)
     assert!(Loader::new(&registry()).load_str(yaml, "t.yaml").is_err());
-    let mut t = tree("blackboard: {a: 5, name: bob}\ntrees:\n  Main:\n    sequence:\n      - script_condition: {code: \"a > 3 && name == 'bob'\"}\n");
+    let mut t = tree(
+        "blackboard: {a: 5, name: bob}\ntrees:\n  Main:\n    sequence:\n      - script_condition: {code: \"a > 3 && name == 'bob'\"}\n",
+    );
     assert_eq!(ticks(&mut t, 1)[0].0, Status::Success);
-    let mut t = tree("blackboard: {a: 2}\ntrees:\n  Main:\n    script_condition: {code: 'a > 3'}\n");
+    let mut t =
+        tree("blackboard: {a: 2}\ntrees:\n  Main:\n    script_condition: {code: 'a > 3'}\n");
     assert_eq!(ticks(&mut t, 1)[0].0, Status::Failure);
 }
 
 /// `PreconditionNode`: if true the child is ticked; if false `else` (FAILURE by default).
 #[test]
 fn precondition_ticks_child_or_returns_else() {
-    let mut t = tree("blackboard: {a: 1}\ntrees:\n  Main:\n    precondition: {if: 'a == 1', child: {probe: {label: c}}}\n");
+    let mut t = tree(
+        "blackboard: {a: 1}\ntrees:\n  Main:\n    precondition: {if: 'a == 1', child: {probe: {label: c}}}\n",
+    );
     assert_eq!(ticks(&mut t, 1)[0], (Status::Success, "c.on_start".into()));
-    let mut t = tree("blackboard: {a: 2}\ntrees:\n  Main:\n    precondition: {if: 'a == 1', child: {probe: {label: c}}}\n");
+    let mut t = tree(
+        "blackboard: {a: 2}\ntrees:\n  Main:\n    precondition: {if: 'a == 1', child: {probe: {label: c}}}\n",
+    );
     assert_eq!(ticks(&mut t, 1)[0], (Status::Failure, "".into()));
-    let mut t = tree("blackboard: {a: 2}\ntrees:\n  Main:\n    precondition: {if: 'a == 1', else: running, child: {probe: {label: c}}}\n");
-    assert_eq!(ticks(&mut t, 2), vec![(Status::Running, "".into()), (Status::Running, "".into())]);
+    let mut t = tree(
+        "blackboard: {a: 2}\ntrees:\n  Main:\n    precondition: {if: 'a == 1', else: running, child: {probe: {label: c}}}\n",
+    );
+    assert_eq!(
+        ticks(&mut t, 2),
+        vec![(Status::Running, "".into()), (Status::Running, "".into())]
+    );
 }
 
 /// `ChecksConditionOnce`: once the child runs, the condition is not re-evaluated until the
@@ -118,7 +130,8 @@ fn skip_if_skips_the_node_and_the_sequence_moves_on() {
         "blackboard: {a: 1}\ntrees:\n  Main:\n    sequence:\n      - probe: {label: x, _skipIf: 'a == 1'}\n      - always_success: {_skipIf: 'true'}\n",
     );
     assert_eq!(ticks(&mut t, 1)[0], (Status::Skipped, "".into()));
-    let mut t = tree("blackboard: {a: 0}\ntrees:\n  Main:\n    probe: {label: x, _skipIf: 'a == 1'}\n");
+    let mut t =
+        tree("blackboard: {a: 0}\ntrees:\n  Main:\n    probe: {label: x, _skipIf: 'a == 1'}\n");
     assert_eq!(ticks(&mut t, 1)[0], (Status::Success, "x.on_start".into()));
 }
 
@@ -161,7 +174,8 @@ trees:
 /// (`WhileCallsOnHalt`: `_onHalted` runs) and returns SKIPPED.
 #[test]
 fn while_skips_and_halts_a_running_node_when_false() {
-    let mut t = tree("blackboard: {go: false}\ntrees:\n  Main:\n    probe: {label: x, _while: go}\n");
+    let mut t =
+        tree("blackboard: {go: false}\ntrees:\n  Main:\n    probe: {label: x, _while: go}\n");
     assert_eq!(ticks(&mut t, 1)[0], (Status::Skipped, "".into()));
     let mut t = tree(
         r#"
@@ -196,7 +210,9 @@ fn post_conditions_run_on_completion_in_order() {
     assert_eq!(get(&t, "log"), Some(s("")));
     ticks(&mut t, 1);
     assert_eq!(get(&t, "log"), Some(s("SP")));
-    let mut t = tree("blackboard: {log: ''}\ntrees:\n  Main:\n    always_failure: {_onSuccess: \"log = log .. 'S'\", _onFailure: \"log = log .. 'F'\", _post: \"log = log .. 'P'\"}\n");
+    let mut t = tree(
+        "blackboard: {log: ''}\ntrees:\n  Main:\n    always_failure: {_onSuccess: \"log = log .. 'S'\", _onFailure: \"log = log .. 'F'\", _post: \"log = log .. 'P'\"}\n",
+    );
     ticks(&mut t, 1);
     assert_eq!(get(&t, "log"), Some(s("FP")));
 }
@@ -207,7 +223,9 @@ fn post_conditions_follow_a_pre_condition_result() {
     let mut t = tree("always_failure: {_successIf: 'true', _onSuccess: 'done := true'}");
     assert_eq!(ticks(&mut t, 1)[0].0, Status::Success);
     assert_eq!(get(&t, "done"), Some(Value::Bool(true)));
-    let mut t = tree("blackboard: {done: false}\ntrees:\n  Main:\n    always_success: {_skipIf: 'true', _post: 'done = true'}\n");
+    let mut t = tree(
+        "blackboard: {done: false}\ntrees:\n  Main:\n    always_success: {_skipIf: 'true', _post: 'done = true'}\n",
+    );
     assert_eq!(ticks(&mut t, 1)[0].0, Status::Skipped);
     assert_eq!(get(&t, "done"), Some(Value::Bool(false)));
 }
@@ -229,7 +247,10 @@ trees:
     probe: {label: inner}
 "#,
     );
-    assert_eq!(ticks(&mut t, 1)[0], (Status::Success, "inner.on_start".into()));
+    assert_eq!(
+        ticks(&mut t, 1)[0],
+        (Status::Success, "inner.on_start".into())
+    );
     assert_eq!(get(&t, "n"), Some(Value::Int(11)));
 }
 
@@ -256,14 +277,21 @@ trees:
 #[test]
 fn registered_enums_are_ints_in_scripts() {
     let mut reg: Registry<Log> = registry();
-    reg.register_script_enums(&[("RED", 1), ("BLUE", 3)]).unwrap();
+    reg.register_script_enums(&[("RED", 1), ("BLUE", 3)])
+        .unwrap();
     assert!(reg.register_script_enum("RED", 2).is_err());
     assert!(reg.register_script_enum("not valid", 2).is_err());
     let mut t = Loader::new(&reg)
-        .load_str("script: {code: 'color := BLUE; is_blue := color == 3'}", "t.yaml")
+        .load_str(
+            "script: {code: 'color := BLUE; is_blue := color == 3'}",
+            "t.yaml",
+        )
         .unwrap();
     assert_eq!(t.tick(0.0, &mut Log::new()), Status::Success);
-    assert_eq!(t.blackboard().get_by_name("is_blue"), Some(&Value::Bool(true)));
+    assert_eq!(
+        t.blackboard().get_by_name("is_blue"),
+        Some(&Value::Bool(true))
+    );
 }
 
 /// A value written by `set` or an output port can be updated with `=`; `check` still works.

@@ -135,3 +135,190 @@ fn the_unmutated_fuzz_seed_loads_and_runs() {
     let mut log = common::Log::new();
     assert_eq!(t.tick(0.0, &mut log), haul_engine::Status::Running);
 }
+
+// ---- The script parser (issue 16): BehaviorTree.CPP's `fuzzing/script_fuzzer.cpp` feeds
+// arbitrary text to `ParseScript`; here arbitrary text and script-token soups never panic the
+// parser, the type checker or the evaluator, and generated expressions evaluate to the value
+// computed independently, and survive a print/parse round trip.
+
+mod scripts {
+    use haul_engine::script;
+    use haul_engine::{Blackboard, PortType, Value};
+    use proptest::prelude::*;
+
+    fn bb() -> Blackboard {
+        let mut bb = Blackboard::default();
+        bb.define("a", PortType::Int, Some(Value::Int(7)));
+        bb.define("f", PortType::Float, Some(Value::Float(0.5)));
+        bb.define("s", PortType::String, Some(Value::Str("x".into())));
+        bb.define("b", PortType::Bool, Some(Value::Bool(true)));
+        bb.define("u", PortType::Any, None);
+        bb
+    }
+
+    fn run(code: &str) {
+        let mut b = bb();
+        if let Ok(p) = script::compile(code, &mut b, &[("RED", 1)]) {
+            let _ = p.eval(&mut b);
+            let _ = p.eval_bool(&mut b);
+        }
+        if let Ok(ast) = script::parse(code) {
+            let printed = ast.to_string();
+            let again = script::parse(&printed).expect("a printed script parses");
+            assert_eq!(again.to_string(), printed);
+        }
+    }
+
+    fn token() -> impl Strategy<Value = &'static str> {
+        prop::sample::select(vec![
+            "a",
+            "f",
+            "s",
+            "b",
+            "u",
+            "RED",
+            "@a",
+            "@",
+            "new",
+            " ",
+            ";",
+            "(",
+            ")",
+            "1",
+            "0x1F",
+            "2.5",
+            "1e3",
+            "3foo",
+            "'t'",
+            "'",
+            "true",
+            "false",
+            "+",
+            "-",
+            "*",
+            "/",
+            "..",
+            "&",
+            "|",
+            "^",
+            "~",
+            "!",
+            "&&",
+            "||",
+            "==",
+            "!=",
+            "<",
+            "<=",
+            ">",
+            ">=",
+            "?",
+            ":",
+            ":=",
+            "=",
+            "+=",
+            "-=",
+            "*=",
+            "/=",
+            ".",
+            "é",
+            "\n",
+            "9223372036854775807",
+        ])
+    }
+
+    /// An int expression, fully parenthesised, with its value.
+    fn int_expr() -> impl Strategy<Value = (String, i64)> {
+        let leaf = prop_oneof![
+            (0i64..50).prop_map(|v| (v.to_string(), v)),
+            Just(("a".to_string(), 7)),
+        ];
+        leaf.prop_recursive(3, 16, 2, |inner| {
+            prop_oneof![
+                (inner.clone(), inner.clone())
+                    .prop_map(|((x, a), (y, b))| (format!("({x} + {y})"), a + b)),
+                (inner.clone(), inner.clone())
+                    .prop_map(|((x, a), (y, b))| (format!("({x}-{y})"), a - b)),
+                (inner.clone(), inner.clone())
+                    .prop_map(|((x, a), (y, b))| (format!("({x} * {y})"), a * b)),
+                inner.clone().prop_map(|(x, a)| (format!("(-{x})"), -a)),
+                (inner.clone(), inner.clone(), inner.clone(), inner.clone()).prop_map(
+                    |((p, a), (q, b), (x, c), (y, d))| (
+                        format!("({p} < {q} ? {x} : {y})"),
+                        if a < b { c } else { d }
+                    )
+                ),
+                (inner.clone(), inner)
+                    .prop_map(|((x, a), (y, b))| (format!("({x} & {y} | 1)"), (a & b) | 1)),
+            ]
+        })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 500, ..ProptestConfig::default() })]
+
+        #[test]
+        fn arbitrary_text_never_panics_the_script_parser(code in ".{0,120}") {
+            run(&code);
+        }
+
+        #[test]
+        fn script_token_soup_never_panics(tokens in prop::collection::vec(token(), 0..40)) {
+            run(&tokens.concat());
+        }
+
+        #[test]
+        fn generated_expressions_evaluate_and_round_trip((code, value) in int_expr(), (c2, v2) in int_expr()) {
+            let mut b = bb();
+            let p = script::compile(&code, &mut b, &[]).expect("compiles");
+            prop_assert_eq!(p.eval(&mut b), Ok(Value::Int(value)));
+            // Comparison and logic over two generated expressions.
+            let both = format!("x := {code} <= {c2} && !({code} == {c2}) || {c2} > 100; x");
+            let p = script::compile(&both, &mut b, &[]).expect("compiles");
+            let expect = (value <= v2 && value != v2) || v2 > 100;
+            prop_assert_eq!(p.eval(&mut b), Ok(Value::Bool(expect)));
+            // Printed fully parenthesised, it parses to the same tree and gives the same value.
+            let printed = script::parse(&both).expect("parses").to_string();
+            prop_assert_eq!(script::parse(&printed).expect("reparses").to_string(), printed.clone());
+            let p = script::compile(&printed, &mut b, &[]).expect("compiles");
+            prop_assert_eq!(p.eval(&mut b), Ok(Value::Bool(expect)));
+        }
+    }
+}
+
+const VALID_SCRIPTS: &str = r#"
+blackboard: {n: 1, msg: hi}
+trees:
+  Main:
+    sequence:
+      _onSuccess: "n += 1"
+      children:
+        - script: {code: "k := n * 2; msg = msg .. k"}
+        - precondition: {if: "k > 1 && msg != ''", else: skipped, child: {always_success: {_while: "n < 5"}}}
+        - script_condition: {code: "k == 2 ? true : n > 0", _skipIf: "n > 3", _post: "n -= 1"}
+"#;
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
+
+    #[test]
+    fn mutated_script_tree_never_panics(at in 0usize..VALID_SCRIPTS.len(), cut in 0usize..8, insert in prop::sample::select(vec!["", "(", ")", "'", "\"", ":=", "=", "+", "?", ":", "_skipif", "_while", "{n}", "@n", "3foo", "\n", "&&"])) {
+        let mut s = VALID_SCRIPTS.as_bytes().to_vec();
+        let end = (at + cut).min(s.len());
+        s.splice(at..end, insert.bytes());
+        check(&s);
+    }
+}
+
+#[test]
+fn the_unmutated_script_seed_loads_and_runs() {
+    let reg = common::registry();
+    let mut t = Loader::new(&reg)
+        .load_str(VALID_SCRIPTS, "seed.yaml")
+        .unwrap_or_else(|e| panic!("{e}"));
+    let mut log = common::Log::new();
+    assert_eq!(t.tick(0.0, &mut log), haul_engine::Status::Success);
+    assert_eq!(
+        t.blackboard().get_by_name("msg"),
+        Some(&haul_engine::Value::Str("hi2".into()))
+    );
+}

@@ -49,7 +49,10 @@ fn precedence_follows_bt_cpp_binding_powers() {
     assert_eq!(shape("!a == b"), "((!a) == b)");
     assert_eq!(shape("-x * 2"), "((-x) * 2)");
     assert_eq!(shape("a ? b : c ? d : e"), "(a ? b : (c ? d : e))");
-    assert_eq!(shape("x := y > 3 ? 'a' : 'b'"), "(x := ((y > 3) ? 'a' : 'b'))");
+    assert_eq!(
+        shape("x := y > 3 ? 'a' : 'b'"),
+        "(x := ((y > 3) ? 'a' : 'b'))"
+    );
     assert_eq!(shape("a := b := 2"), "(a := (b := 2))");
     assert_eq!(shape("'a' .. 'b' .. 1"), "(('a' .. 'b') .. 1)");
     assert_eq!(shape("(1 + 2) * 3"), "((1 + 2) * 3)");
@@ -91,12 +94,24 @@ fn literals() {
 /// `AnyTypes_Failing`: malformed numbers are syntax errors, located at the number.
 #[test]
 fn malformed_numbers_are_located_errors() {
-    for (code, at) in [("0X100g", 0), ("x + 0X100.", 4), ("3foo", 0), ("65.", 0), ("1 + 65.43foo", 4), ("0x", 0)] {
+    for (code, at) in [
+        ("0X100g", 0),
+        ("x + 0X100.", 4),
+        ("3foo", 0),
+        ("65.", 0),
+        ("1 + 65.43foo", 4),
+        ("0x", 0),
+    ] {
         let e = script::parse(code).expect_err(code);
         assert_eq!(e.offset, at, "{code}: {e}");
         assert!(e.message.contains("invalid number"), "{code}: {e}");
     }
-    assert!(script::parse("99999999999999999999").unwrap_err().message.contains("out of range"));
+    assert!(
+        script::parse("99999999999999999999")
+            .unwrap_err()
+            .message
+            .contains("out of range")
+    );
 }
 
 #[test]
@@ -122,9 +137,19 @@ fn syntax_errors_are_located() {
 #[test]
 fn deep_nesting_is_an_error_not_a_stack_overflow() {
     let code = format!("{}1{}", "(".repeat(10_000), ")".repeat(10_000));
-    assert!(script::parse(&code).unwrap_err().message.contains("longer than"));
+    assert!(
+        script::parse(&code)
+            .unwrap_err()
+            .message
+            .contains("longer than")
+    );
     let code = format!("{}1{}", "(".repeat(500), ")".repeat(500));
-    assert!(script::parse(&code).unwrap_err().message.contains("nested too deeply"));
+    assert!(
+        script::parse(&code)
+            .unwrap_err()
+            .message
+            .contains("nested too deeply")
+    );
     let code = "!".repeat(1000) + "x";
     assert!(script::parse(&code).is_err());
 }
@@ -140,10 +165,16 @@ fn arithmetic_values() {
     assert_eq!(run("y | x"), Ok(Value::Int(5 | 3)));
     assert_eq!(run("y ^ x"), Ok(Value::Int(5 ^ 3)));
     assert_eq!(run("~x"), Ok(Value::Int(!3)));
-    assert_eq!(run("s + ' ' + 'world'"), Ok(Value::Str("hello world".into())));
+    assert_eq!(
+        run("s + ' ' + 'world'"),
+        Ok(Value::Str("hello world".into()))
+    );
     assert_eq!(run("s .. x"), Ok(Value::Str("hello3".into())));
     assert_eq!(run("x / 0"), Err("division by zero".into()));
-    assert_eq!(run("z := 9223372036854775807; z + 1"), Err("int overflow".into()));
+    assert_eq!(
+        run("z := 9223372036854775807; z + 1"),
+        Err("int overflow".into())
+    );
 }
 
 /// `ExprComparison` and `ExprIf`, logic ops on bools and numbers.
@@ -174,8 +205,8 @@ fn enums() {
 #[test]
 fn type_errors_are_located() {
     let cases = [
-        ("s - 1", 2, "`-` cannot combine a string and a int"),
-        ("x > 's'", 2, "cannot compare a int with a string"),
+        ("s - 1", 2, "`-` cannot combine a string and an int"),
+        ("x > 's'", 2, "cannot compare an int with a string"),
         ("ok < true", 3, "does not order bools"),
         ("f & 1", 2, "needs two ints"),
         ("x := 1; x = 'a'", 10, "would store a string"),
@@ -196,8 +227,14 @@ fn type_errors_are_located() {
 /// `NotInitializedComparison`: reading an unset key fails when the script runs.
 #[test]
 fn reading_an_unset_key_fails_at_run_time() {
-    assert_eq!(run("unset > 0"), Err("blackboard key `unset` is read before it is written".into()));
-    assert_eq!(run("unset += 1"), Err("blackboard key `unset` is read before it is written".into()));
+    assert_eq!(
+        run("unset > 0"),
+        Err("blackboard key `unset` is read before it is written".into())
+    );
+    assert_eq!(
+        run("unset += 1"),
+        Err("blackboard key `unset` is read before it is written".into())
+    );
     let mut b = bb();
     let p = script::compile("unset > 0", &mut b, &[]).unwrap();
     assert!(matches!(p.eval_bool(&mut b), Err(EvalError::Unset(_))));

@@ -30,7 +30,10 @@ fn traced(
 impl<C> Tree<C> {
     fn script_failed(&self, id: usize, prog: u32, e: &EvalError) {
         let src = self.scripts.get(prog as usize).map_or("?", |p| p.source());
-        self.warn_node(id, &format!("script `{src}` failed: {}", e.message(&self.bb)));
+        self.warn_node(
+            id,
+            &format!("script `{src}` failed: {}", e.message(&self.bb)),
+        );
     }
 
     /// Runs program `prog` for node `id`; `false` (with a warning) if it failed.

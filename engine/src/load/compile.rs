@@ -463,13 +463,21 @@ impl<C: 'static> Compiler<'_, C> {
         if matches!(key_ref(v), Ok(Some(_))) {
             self.diags.err(
                 &self.l(v),
-                format!("`{port}` of `{}` is a script written in the tree, not a `{{key}}`", b.name),
+                format!(
+                    "`{port}` of `{}` is a script written in the tree, not a `{{key}}`",
+                    b.name
+                ),
                 Some("scripts read keys by name: `code: \"x > 3\"`".into()),
             );
             d.what = What::Invalid;
             return;
         }
-        match scripts::parse_scalar(self.diags, &self.file, v, &format!("`{port}` of `{}`", b.name)) {
+        match scripts::parse_scalar(
+            self.diags,
+            &self.file,
+            v,
+            &format!("`{port}` of `{}`", b.name),
+        ) {
             Some(s) => d.script = Some(s),
             None => d.what = What::Invalid,
         }

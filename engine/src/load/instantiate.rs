@@ -10,12 +10,12 @@ use super::diag::{Diags, Loc};
 use super::literal::KeyRef;
 use super::script_flow::{Pending, pass1, pass2};
 use super::scripts::{ATTRIBUTES, FIRST_POST, ScriptSrc};
-use crate::script::Resolved;
 use crate::blackboard::{Blackboard, SlotId};
 use crate::leaf::Leaf;
 use crate::names::closest;
 use crate::ports::{Binding, PortDir, PortIndex};
 use crate::registry::Registry;
+use crate::script::Resolved;
 use crate::status::Status;
 use crate::trace::TraceBuffer;
 use crate::tree::{CmpOp, Conds, Kind, NO_CONDS, Node, NodeMeta, Tree};
@@ -406,7 +406,12 @@ impl<'a, C: 'static> Instantiator<'a, C> {
                     return Kind::AlwaysFailure;
                 };
                 let port = if name == "precondition" { "if" } else { "code" };
-                let prog = self.script(scope, src, name != "script", format!("`{port}` of `{name}`"));
+                let prog = self.script(
+                    scope,
+                    src,
+                    name != "script",
+                    format!("`{port}` of `{name}`"),
+                );
                 match name {
                     "script" => Kind::Script { prog },
                     "script_condition" => Kind::ScriptCondition { prog },

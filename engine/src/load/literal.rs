@@ -167,7 +167,7 @@ pub(crate) fn literal(n: &YNode, ty: PortType) -> Result<Value, String> {
 /// list a list; a mapping with `xyz` (and `rpy`) a pose.
 pub(crate) fn infer(n: &YNode) -> Result<Value, String> {
     match &n.kind {
-        YKind::Scalar { text, plain } => {
+        YKind::Scalar { text, plain, .. } => {
             if n.is_null() {
                 return Err("expected a value, found nothing (null)".into());
             }

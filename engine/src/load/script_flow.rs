@@ -46,14 +46,21 @@ impl Env for Pass1<'_> {
 }
 
 /// Runs pass 1 on `src`: the resolved names and the flow facts.
-pub(crate) fn pass1(src: &ScriptSrc, resolve: &mut dyn FnMut(&str, bool) -> Resolved) -> (Vec<Resolved>, Facts) {
+pub(crate) fn pass1(
+    src: &ScriptSrc,
+    resolve: &mut dyn FnMut(&str, bool) -> Resolved,
+) -> (Vec<Resolved>, Facts) {
     let mut env = Pass1 {
         resolve,
         names: Vec::new(),
     };
     let l = lower(&src.ast, src.src.clone(), &mut env);
     let facts = Facts {
-        reads: l.reads.iter().map(|(s, sp)| (*s, src.at(sp.0 as usize))).collect(),
+        reads: l
+            .reads
+            .iter()
+            .map(|(s, sp)| (*s, src.at(sp.0 as usize)))
+            .collect(),
         writes: l
             .writes
             .iter()
@@ -96,16 +103,20 @@ pub(crate) fn pass2(p: &Pending, bb: &Blackboard, diags: &mut Diags) -> Option<P
     let l = lower(&p.src.ast, p.src.src.clone(), &mut env);
     let mut ok = l.errors.is_empty();
     for e in &l.errors {
-        diags.err(&p.src.at(e.offset), format!("{}: {}", p.what, e.message), None);
+        diags.err(
+            &p.src.at(e.offset),
+            format!("{}: {}", p.what, e.message),
+            None,
+        );
     }
     if ok && p.cond && !l.ty.truthy() {
         ok = false;
         diags.err(
             &p.src.loc,
             format!(
-                "{}: a condition is a bool (or a number), but this script's value is a {}",
+                "{}: a condition is a bool (or a number), but this script's value is {}",
                 p.what,
-                l.ty.name()
+                l.ty.a()
             ),
             Some("compare it: `x == 'text'`".into()),
         );

@@ -34,9 +34,11 @@ pub(crate) struct ScriptSrc {
     pub(crate) src: Rc<str>,
     /// The YAML scalar.
     pub(crate) loc: Loc,
-    /// Column of the script's first character, when the scalar is on one line and byte offsets
-    /// map to columns (no escapes); otherwise errors point at the scalar.
+    /// Column of the script's first character, when the scalar is on one line and offsets map
+    /// to columns; otherwise errors point at the scalar.
     first_col: Option<u32>,
+    /// Single-quoted scalar: each `'` of the script is written `''`.
+    doubled_quotes: bool,
 }
 
 impl ScriptSrc {
@@ -44,7 +46,11 @@ impl ScriptSrc {
     pub(crate) fn at(&self, offset: usize) -> Loc {
         match self.first_col {
             Some(c) => {
-                let chars = self.src.get(..offset.min(self.src.len())).map_or(0, |s| s.chars().count());
+                let before = self.src.get(..offset.min(self.src.len())).unwrap_or("");
+                let mut chars = before.chars().count();
+                if self.doubled_quotes {
+                    chars += before.matches('\'').count();
+                }
                 Loc {
                     col: c + chars as u32,
                     ..self.loc.clone()
@@ -57,14 +63,19 @@ impl ScriptSrc {
 
 /// Parses the script held by scalar `v` (`what` names it in messages); reports a located
 /// error and returns `None` if it is not a script.
-pub(crate) fn parse_scalar(diags: &mut Diags, file: &Rc<str>, v: &YNode, what: &str) -> Option<ScriptSrc> {
+pub(crate) fn parse_scalar(
+    diags: &mut Diags,
+    file: &Rc<str>,
+    v: &YNode,
+    what: &str,
+) -> Option<ScriptSrc> {
     let loc = Loc {
         file: file.clone(),
         line: v.line,
         col: v.col,
     };
-    let (text, plain) = match &v.kind {
-        YKind::Scalar { text, plain } if !v.is_null() => (text, *plain),
+    let (text, quote) = match &v.kind {
+        YKind::Scalar { text, quote, .. } if !v.is_null() => (text, *quote),
         _ => {
             diags.err(
                 &loc,
@@ -75,17 +86,20 @@ pub(crate) fn parse_scalar(diags: &mut Diags, file: &Rc<str>, v: &YNode, what: &
         }
     };
     let one_line = !text.contains('\n');
-    let first_col = match (one_line, plain) {
-        (true, true) => Some(v.col),
-        // A quoted scalar starts after its quote (escapes would shift later columns).
-        (true, false) if !text.contains('\\') && !text.contains('\'') => Some(v.col + 1),
-        _ => None,
+    // A quoted scalar starts after its quote; a double-quoted one with `\\` escapes does not
+    // map offsets to columns.
+    let first_col = match quote {
+        _ if !one_line => None,
+        0 => Some(v.col),
+        b'"' if text.contains('\\') => None,
+        _ => Some(v.col + 1),
     };
     let mut s = ScriptSrc {
         ast: Rc::new(Script { stmts: vec![] }),
         src: Rc::from(text.as_str()),
         loc,
         first_col,
+        doubled_quotes: quote == b'\'',
     };
     match script::parse(text) {
         Ok(ast) => {

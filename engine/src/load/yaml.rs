@@ -17,7 +17,12 @@ pub(crate) const MAX_NODES: usize = 200_000;
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) enum YKind {
     /// A scalar; `plain` is false for quoted and block scalars (which are always strings).
-    Scalar { text: String, plain: bool },
+    /// `quote` is `'` or `"` for a quoted scalar, else 0 (scripts map offsets to columns).
+    Scalar {
+        text: String,
+        plain: bool,
+        quote: u8,
+    },
     /// A sequence.
     Seq(Vec<YNode>),
     /// A mapping, in document order (duplicates kept for the walker to report).
@@ -105,6 +110,11 @@ pub(crate) fn parse(text: &str) -> Result<Option<YNode>, YamlError> {
                         kind: YKind::Scalar {
                             text: s.into_owned(),
                             plain,
+                            quote: match style {
+                                ScalarStyle::SingleQuoted => b'\'',
+                                ScalarStyle::DoubleQuoted => b'"',
+                                _ => 0,
+                            },
                         },
                         line,
                         col,
@@ -182,7 +192,9 @@ impl YNode {
 
     fn plain(&self) -> Option<&str> {
         match &self.kind {
-            YKind::Scalar { text, plain: true } => Some(text),
+            YKind::Scalar {
+                text, plain: true, ..
+            } => Some(text),
             _ => None,
         }
     }

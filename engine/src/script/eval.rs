@@ -46,7 +46,10 @@ impl EvalError {
     /// The message, naming keys through `bb`.
     pub fn message(&self, bb: &Blackboard) -> String {
         match self {
-            EvalError::Unset(s) => format!("blackboard key `{}` is read before it is written", bb.name(*s)),
+            EvalError::Unset(s) => format!(
+                "blackboard key `{}` is read before it is written",
+                bb.name(*s)
+            ),
             EvalError::Types(m) => (*m).to_string(),
             EvalError::DivZero => "division by zero".into(),
             EvalError::Overflow => "int overflow".into(),
@@ -243,19 +246,16 @@ impl Program {
         self.test_with(bb, &mut |_, _, _| {})
     }
 
-    fn op(
-        &self,
-        i: u32,
-        bb: &mut Blackboard,
-        w: &mut dyn FnMut(SlotId, &Value, &Blackboard),
-    ) -> R {
+    fn op(&self, i: u32, bb: &mut Blackboard, w: &mut dyn FnMut(SlotId, &Value, &Blackboard)) -> R {
         match &self.ops[i as usize] {
             Op::Const(v) => Ok(v.clone()),
             Op::Load(s) => bb.get(*s).cloned().ok_or(EvalError::Unset(*s)),
             Op::Unary(op, e) => {
                 let v = self.op(*e, bb, w)?;
                 match (op, &v) {
-                    (UnOp::Neg, Value::Int(i)) => i.checked_neg().map(Value::Int).ok_or(EvalError::Overflow),
+                    (UnOp::Neg, Value::Int(i)) => {
+                        i.checked_neg().map(Value::Int).ok_or(EvalError::Overflow)
+                    }
                     (UnOp::Neg, Value::Float(x)) => Ok(Value::Float(-x)),
                     (UnOp::Neg, _) => Err(EvalError::Types("`-` negates a number")),
                     (UnOp::Compl, v) => Ok(Value::Int(!int(v)?)),

@@ -108,7 +108,9 @@ impl Lower<'_> {
                 (self.push(Op::Bin(*op, a, b)), t)
             }
             Expr::Cmp(first, rest) => {
-                if let ([(op, span, Expr::Lit(lit, _))], Expr::Name { .. }) = (rest.as_slice(), &**first) {
+                if let ([(op, span, Expr::Lit(lit, _))], Expr::Name { .. }) =
+                    (rest.as_slice(), &**first)
+                {
                     let (a, lt) = self.expr(first);
                     if let Op::Load(s) = self.ops[a as usize] {
                         let (v, rt) = match lit {
@@ -153,7 +155,10 @@ impl Lower<'_> {
                 if !ct.truthy() {
                     self.error(
                         *span,
-                        format!("the condition of `?:` is a {}; it must be a bool or a number", ct.name()),
+                        format!(
+                            "the condition of `?:` is {}; it must be a bool or a number",
+                            ct.a()
+                        ),
                     );
                 }
                 let (ti, tt) = self.expr(t);
@@ -163,7 +168,12 @@ impl Lower<'_> {
             }
             Expr::Assign(op, target, value, span) => {
                 let (vi, vt) = self.expr(value);
-                let Expr::Name { name, root, span: tspan } = &**target else {
+                let Expr::Name {
+                    name,
+                    root,
+                    span: tspan,
+                } = &**target
+                else {
                     let t = self.error(
                         target.span(),
                         format!("the left of `{}` must be a blackboard key", op.text()),
@@ -177,7 +187,8 @@ impl Lower<'_> {
                             self.reads.push((s, *tspan));
                         }
                         let kt = Ty::of_port(self.env.slot_type(s));
-                        let stored = types::assign(*op, kt, vt, name).unwrap_or_else(|m| self.error(*span, m));
+                        let stored = types::assign(*op, kt, vt, name)
+                            .unwrap_or_else(|m| self.error(*span, m));
                         let lit = match (&**value, op) {
                             (Expr::Lit(Lit::Str(x), _), AssignOp::Create | AssignOp::Existing) => {
                                 Some(Value::Str(x.clone()))
@@ -194,7 +205,10 @@ impl Lower<'_> {
                         (self.push(Op::Assign(*op, s, vi)), stored)
                     }
                     Some(Resolved::Enum(_)) => {
-                        let t = self.error(*tspan, format!("`{name}` is an enum value, not a blackboard key"));
+                        let t = self.error(
+                            *tspan,
+                            format!("`{name}` is an enum value, not a blackboard key"),
+                        );
                         (vi, t)
                     }
                     None => {

@@ -8,9 +8,9 @@
 
 use std::rc::Rc;
 
+use winnow::Parser as _;
 use winnow::combinator::{alt, opt};
 use winnow::error::{ContextError, ErrMode, ModalResult, ParserError};
-use winnow::Parser as _;
 use winnow::stream::{LocatingSlice, Location, Stream};
 use winnow::token::{literal, one_of, take_while};
 
@@ -72,7 +72,9 @@ impl Infix {
 }
 
 fn ws(i: &mut In<'_>) -> ModalResult<()> {
-    take_while(0.., [' ', '\t', '\n', '\r']).void().parse_next(i)
+    take_while(0.., [' ', '\t', '\n', '\r'])
+        .void()
+        .parse_next(i)
 }
 
 fn is_ident_start(c: char) -> bool {
@@ -184,14 +186,18 @@ impl<'s> Parser<'s> {
         i.as_ref().chars().next()
     }
 
-    /// The rest of the token at `at`, for messages.
+    /// The rest of the token at `at` (at most 24 characters), for messages.
     fn token_at(&self, at: usize) -> &'s str {
-        let rest = &self.src[at.min(self.src.len())..];
+        let rest = self.src.get(at..).unwrap_or("");
         let end = rest
             .char_indices()
+            .take(25)
             .find(|(k, c)| *k > 0 && (c.is_whitespace() || "();".contains(*c)))
-            .map_or(rest.len(), |(k, _)| k);
-        &rest[..end.min(24)]
+            .map_or_else(
+                || rest.char_indices().nth(24).map_or(rest.len(), |(k, _)| k),
+                |(k, _)| k,
+            );
+        &rest[..end]
     }
 
     fn script(&mut self, i: &mut In<'s>) -> PResult<Script> {
@@ -247,7 +253,14 @@ impl<'s> Parser<'s> {
                     // `:` alone (not `:=`) separates the branches.
                     let colon: ModalResult<char> = one_of(':').parse_next(i);
                     if colon.is_err() || Self::peek_char(i) == Some('=') {
-                        return Err(err(at, format!("expected `:` of the `?:` started at byte {}, found {}", span.0, self.found(at))));
+                        return Err(err(
+                            at,
+                            format!(
+                                "expected `:` of the `?:` started at byte {}, found {}",
+                                span.0,
+                                self.found(at)
+                            ),
+                        ));
                     }
                     let other = self.expr(i, TERNARY_BP)?;
                     left = Expr::Ternary(Box::new(left), Box::new(then), Box::new(other), span);
@@ -301,7 +314,10 @@ impl<'s> Parser<'s> {
             // `-=` and `!=` are operators, not a prefix followed by `=`.
             if Self::peek_char(i) == Some('=') {
                 i.reset(&cp);
-                return Err(err(at, format!("expected an operand, found {}", self.found(at))));
+                return Err(err(
+                    at,
+                    format!("expected an operand, found {}", self.found(at)),
+                ));
             }
             let e = self.expr(i, PREFIX_BP)?;
             return Ok(Expr::Unary(op, Box::new(e), (at as u32, at as u32 + 1)));
@@ -314,7 +330,13 @@ impl<'s> Parser<'s> {
                 Self::skip_ws(i);
                 let close = Self::pos(i);
                 if one_of::<_, _, ContextError>(')').parse_next(i).is_err() {
-                    return Err(err(close, format!("expected `)` to close the `(` at byte {at}, found {}", self.found(close))));
+                    return Err(err(
+                        close,
+                        format!(
+                            "expected `)` to close the `(` at byte {at}, found {}",
+                            self.found(close)
+                        ),
+                    ));
                 }
                 Ok(e)
             }
@@ -327,18 +349,19 @@ impl<'s> Parser<'s> {
                     .map(|(_, s, _): (char, &str, char)| s)
                     .parse_next(i);
                 match s {
-                    Ok(s) => Ok(Expr::Lit(Lit::Str(Rc::from(s)), (at as u32, Self::pos(i) as u32))),
+                    Ok(s) => Ok(Expr::Lit(
+                        Lit::Str(Rc::from(s)),
+                        (at as u32, Self::pos(i) as u32),
+                    )),
                     Err(_) => Err(err(at, "unterminated string: a `'` has no closing `'`")),
                 }
             }
             Some(c) if c.is_ascii_digit() => self.number(i, at),
             Some(c) if is_ident_start(c) => {
-                let name: ModalResult<&str> = (
-                    one_of(is_ident_start),
-                    take_while(0.., is_ident_char),
-                )
-                    .take()
-                    .parse_next(i);
+                let name: ModalResult<&str> =
+                    (one_of(is_ident_start), take_while(0.., is_ident_char))
+                        .take()
+                        .parse_next(i);
                 let name = name.map_err(|_| err(at, "expected a name"))?;
                 let span = (at as u32, Self::pos(i) as u32);
                 Ok(match name {
@@ -360,7 +383,10 @@ impl<'s> Parser<'s> {
                     }
                 })
             }
-            Some(_) => Err(err(at, format!("expected an operand, found {}", self.found(at)))),
+            Some(_) => Err(err(
+                at,
+                format!("expected an operand, found {}", self.found(at)),
+            )),
         }
     }
 

@@ -63,6 +63,20 @@ impl Ty {
         }
     }
 
+    /// The name with its article (`an int`).
+    pub(crate) fn a(self) -> &'static str {
+        match self {
+            Ty::Bool => "a bool",
+            Ty::Int => "an int",
+            Ty::Float => "a float",
+            Ty::Str => "a string",
+            Ty::Vec3 => "a vec3",
+            Ty::Pose => "a pose",
+            Ty::List => "a list",
+            Ty::Any => "a value of unknown type",
+        }
+    }
+
     fn num(self) -> bool {
         matches!(self, Ty::Int | Ty::Float | Ty::Any)
     }
@@ -80,12 +94,9 @@ pub(crate) fn unary(op: UnOp, t: Ty) -> Result<Ty, String> {
         (UnOp::Neg, Ty::Int | Ty::Float) => Ok(t),
         (UnOp::Compl, Ty::Int) => Ok(Ty::Int),
         (UnOp::Not, t) if t.truthy() => Ok(Ty::Bool),
-        (UnOp::Neg, _) => Err(format!("`-` negates a number, not a {}", t.name())),
-        (UnOp::Compl, _) => Err(format!("`~` complements an int, not a {}", t.name())),
-        (UnOp::Not, _) => Err(format!(
-            "`!` negates a bool or a number, not a {}",
-            t.name()
-        )),
+        (UnOp::Neg, _) => Err(format!("`-` negates a number, not {}", t.a())),
+        (UnOp::Compl, _) => Err(format!("`~` complements an int, not {}", t.a())),
+        (UnOp::Not, _) => Err(format!("`!` negates a bool or a number, not {}", t.a())),
     }
 }
 
@@ -93,10 +104,10 @@ pub(crate) fn binary(op: BinOp, l: Ty, r: Ty) -> Result<Ty, String> {
     use Ty::*;
     let bad = || {
         Err(format!(
-            "`{}` cannot combine a {} and a {}",
+            "`{}` cannot combine {} and {}",
             op.text(),
-            l.name(),
-            r.name()
+            l.a(),
+            r.a()
         ))
     };
     match op {
@@ -118,10 +129,10 @@ pub(crate) fn binary(op: BinOp, l: Ty, r: Ty) -> Result<Ty, String> {
         BinOp::BitAnd | BinOp::BitOr | BinOp::BitXor => match (l, r) {
             (Int | Any, Int | Any) => Ok(Int),
             _ => Err(format!(
-                "`{}` needs two ints, found a {} and a {}",
+                "`{}` needs two ints, found {} and {}",
                 op.text(),
-                l.name(),
-                r.name()
+                l.a(),
+                r.a()
             )),
         },
         BinOp::And | BinOp::Or => {
@@ -129,10 +140,10 @@ pub(crate) fn binary(op: BinOp, l: Ty, r: Ty) -> Result<Ty, String> {
                 Ok(Bool)
             } else {
                 Err(format!(
-                    "`{}` needs bools (or numbers), found a {} and a {}",
+                    "`{}` needs bools (or numbers), found {} and {}",
                     op.text(),
-                    l.name(),
-                    r.name()
+                    l.a(),
+                    r.a()
                 ))
             }
         }
@@ -155,10 +166,10 @@ pub(crate) fn compare(op: CmpOp, l: Ty, r: Ty) -> Result<(), String> {
         Err(format!("`{}` does not order {}s", op.text(), l.name()))
     } else {
         Err(format!(
-            "`{}` cannot compare a {} with a {}",
+            "`{}` cannot compare {} with {}",
             op.text(),
-            l.name(),
-            r.name()
+            l.a(),
+            r.a()
         ))
     }
 }
@@ -169,9 +180,9 @@ pub(crate) fn ternary(t: Ty, e: Ty) -> Result<Ty, String> {
         (Ty::Any, _) | (_, Ty::Any) => Ok(Ty::Any),
         (Ty::Int | Ty::Float, Ty::Int | Ty::Float) => Ok(Ty::Float),
         _ => Err(format!(
-            "the branches of `?:` are a {} and a {}; they must have one type",
-            t.name(),
-            e.name()
+            "the branches of `?:` are {} and {}; they must have one type",
+            t.a(),
+            e.a()
         )),
     }
 }
@@ -189,10 +200,10 @@ pub(crate) fn assign(op: AssignOp, key: Ty, v: Ty, name: &str) -> Result<Ty, Str
         Ok(if key == Ty::Any { stored } else { key })
     } else {
         Err(format!(
-            "`{name}` holds a {}; `{}` would store a {} in it",
-            key.name(),
+            "`{name}` holds {}; `{}` would store {} in it",
+            key.a(),
             op.text(),
-            stored.name()
+            stored.a()
         ))
     }
 }

@@ -1,0 +1,2 @@
+# A script with an unclosed parenthesis: located at the end of the script.
+script: {code: "x := (1 + 2"}

@@ -1,0 +1,2 @@
+# There is no `_onStart` attribute.
+always_success: {_onStart: "x := 1"}

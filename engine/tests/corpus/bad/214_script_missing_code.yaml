@@ -1,0 +1,3 @@
+# `script` needs its `code`.
+sequence:
+  - script: {name: init}

@@ -1,0 +1,2 @@
+# An empty script.
+script: {code: "   "}
