@@ -274,7 +274,7 @@ mod scripts {
             // Comparison and logic over two generated expressions.
             let both = format!("x := {code} <= {c2} && !({code} == {c2}) || {c2} > 100; x");
             let p = script::compile(&both, &mut b, &[]).expect("compiles");
-            let expect = (value <= v2 && value != v2) || v2 > 100;
+            let expect = value < v2 || v2 > 100;
             prop_assert_eq!(p.eval(&mut b), Ok(Value::Bool(expect)));
             // Printed fully parenthesised, it parses to the same tree and gives the same value.
             let printed = script::parse(&both).expect("parses").to_string();
