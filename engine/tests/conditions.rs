@@ -302,3 +302,85 @@ fn scripts_interoperate_with_set_and_check() {
     );
     assert_eq!(ticks(&mut t, 1)[0].0, Status::Success);
 }
+
+/// `trees/examples/scripts.yaml` (the documented example) runs to success without a simulator.
+#[test]
+fn the_scripts_example_runs() {
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../trees/examples/scripts.yaml");
+    let reg = registry();
+    let mut t = Loader::new(&reg)
+        .load_file(&path)
+        .unwrap_or_else(|e| panic!("{e}"));
+    let mut log = Log::new();
+    let mut last = Status::Running;
+    for k in 0..20 {
+        last = t.tick(k as f64 * 0.01, &mut log);
+        if last != Status::Running {
+            break;
+        }
+    }
+    assert_eq!(last, Status::Success);
+    assert_eq!(get(&t, "tries"), Some(Value::Int(3)));
+    assert_eq!(get(&t, "status"), Some(s("done after 3 tries")));
+    match get(&t, "battery") {
+        Some(Value::Float(b)) => assert!((b - 0.8).abs() < 1e-9),
+        other => panic!("battery is {other:?}"),
+    }
+    assert_eq!(get(&t, "halted"), None);
+}
+
+/// `FallbackNode` / `ReactiveSequence` / `ParallelNode` with a child skipped by `_skipIf`:
+/// fallback and reactive sequence move past it and return SKIPPED when every child was
+/// skipped (`skipped_count == children_count`); a parallel counts skipped children apart: with
+/// `success_count: -1` they count towards success (so all skipped = SUCCESS, the threshold
+/// being checked first in `ParallelNode::tick`), with a positive count all skipped = SKIPPED.
+#[test]
+fn controls_treat_attribute_skips_as_bt_cpp() {
+    let cases = [
+        (
+            "fallback: {children: [{always_failure: {_skipIf: 'true'}}, {probe: {label: y, statuses: [failure]}}]}",
+            Status::Failure,
+            "y.on_start",
+        ),
+        (
+            "fallback: {children: [{always_failure: {_skipIf: 'true'}}, {always_success: {_skipIf: 'true'}}]}",
+            Status::Skipped,
+            "",
+        ),
+        (
+            "reactive_sequence: {children: [{always_failure: {_skipIf: 'true'}}, {probe: {label: y}}]}",
+            Status::Success,
+            "y.on_start",
+        ),
+        (
+            "reactive_sequence: {children: [{always_failure: {_skipIf: 'true'}}]}",
+            Status::Skipped,
+            "",
+        ),
+        (
+            "parallel: {children: [{always_failure: {_skipIf: 'true'}}, {probe: {label: y}}]}",
+            Status::Success,
+            "y.on_start",
+        ),
+        (
+            "parallel: {children: [{always_failure: {_skipIf: 'true'}}, {always_failure: {_while: 'false'}}]}",
+            Status::Success,
+            "",
+        ),
+        (
+            "parallel: {success_count: 1, children: [{always_failure: {_skipIf: 'true'}}, {always_failure: {_while: 'false'}}]}",
+            Status::Skipped,
+            "",
+        ),
+        (
+            "inverter: {child: {always_failure: {_skipIf: 'true'}}}",
+            Status::Skipped,
+            "",
+        ),
+    ];
+    for (yaml, status, calls) in cases {
+        let mut t = tree(yaml);
+        assert_eq!(ticks(&mut t, 1)[0], (status, calls.to_string()), "{yaml}");
+    }
+}

@@ -59,11 +59,35 @@ trees:
                 - while_do_else: [always_failure, always_success, always_success]
 "#;
 
+/// Scripts (issue 16): assignments of numbers and bools, comparisons, ternaries and every
+/// attribute evaluate without allocating (only `..` / string `+` build new strings).
+const SCRIPTS: &str = r#"
+blackboard: {n: 0, x: 0.5, go: true, name: box}
+trees:
+  Main:
+    parallel:
+      success_count: -1
+      children:
+        - repeat:
+            cycles: -1
+            child:
+              sequence:
+                _onSuccess: "n += 1"
+                _post: "x = x * 0.5 + 1"
+                children:
+                  - script: {code: "k := n > 3 ? n * 2 : -n; go = !go || k >= 0"}
+                  - script_condition: {code: "name == 'box' && 0 <= x < 10"}
+                  - precondition: {if: "(n & 1) == 0 || true", child: {always_success: {_skipIf: "n < 0", _failureIf: "x > 100"}}}
+        - keep_running_until_failure:
+            child: {wait: {seconds: 0.02, _while: "n >= 0", _onHalted: "n = n", _successIf: "false"}}
+"#;
+
 #[test]
 fn ticking_and_halting_allocate_nothing() {
     let reg: Registry<()> = Registry::new();
     for yaml in [
         TREE,
+        SCRIPTS,
         &std::fs::read_to_string(concat!(
             env!("CARGO_MANIFEST_DIR"),
             "/../trees/examples/bench_100.yaml"
