@@ -122,10 +122,12 @@ fn syntax_errors_are_located() {
         ("(x + 1", 6, "expected `)`"),
         ("x > 1 ? 2", 9, "expected `:`"),
         ("'abc", 0, "unterminated string"),
-        ("x $ 2", 2, "expected an operand"),
+        ("x $ 2", 2, "unexpected `$`"),
         ("; x", 0, "expected an operand"),
         ("x == == 1", 5, "expected an operand"),
         ("@", 0, "`@` is followed by a key name"),
+        ("x % 2", 2, "unexpected `%` after `x`"),
+        ("a := 2; x := 1 $", 15, "unexpected `$` after `x := 1`"),
     ];
     for (code, at, what) in cases {
         let e = script::parse(code).expect_err(code);

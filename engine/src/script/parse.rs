@@ -203,13 +203,35 @@ impl<'s> Parser<'s> {
     fn script(&mut self, i: &mut In<'s>) -> PResult<Script> {
         let mut stmts = Vec::new();
         Self::skip_ws(i);
+        let mut separated = true;
+        let mut last_start = 0;
         while !i.as_ref().is_empty() {
-            stmts.push(self.expr(i, 0)?);
+            let at = Self::pos(i);
+            match self.expr(i, 0) {
+                Ok(e) => {
+                    stmts.push(e);
+                    last_start = at;
+                }
+                // Not an operand right after a statement: an operator this language lacks.
+                Err(e) if !separated && e.offset == at => {
+                    return Err(err(
+                        at,
+                        format!(
+                            "unexpected {} after `{}`",
+                            self.found(at),
+                            self.src.get(last_start..at).unwrap_or("").trim_end()
+                        ),
+                    ));
+                }
+                Err(e) => return Err(e),
+            }
             Self::skip_ws(i);
             // Optional semicolons between statements, as BehaviorTree.CPP's `parseAll`.
+            separated = false;
             while Self::peek_char(i) == Some(';') {
                 let _ = one_of::<_, _, ContextError>(';').parse_next(i);
                 Self::skip_ws(i);
+                separated = true;
             }
         }
         if stmts.is_empty() {
