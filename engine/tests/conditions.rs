@@ -384,3 +384,25 @@ fn controls_treat_attribute_skips_as_bt_cpp() {
         assert_eq!(ticks(&mut t, 1)[0], (status, calls.to_string()), "{yaml}");
     }
 }
+
+/// A key written only by a script takes the type the script stores, so its readers are
+/// type-checked at load (`k := n * 2` makes `k` an int: comparing it with a string is refused).
+#[test]
+fn keys_written_only_by_scripts_are_typed() {
+    let reg = registry();
+    let bad = "blackboard: {n: 1}\ntrees:\n  Main:\n    sequence:\n      - script: {code: 'k := n * 2; j := k + 1'}\n      - script_condition: {code: \"j == 'x'\"}\n";
+    let e = Loader::new(&reg)
+        .load_str(bad, "t.yaml")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("t.yaml:6:37: error: `code` of `script_condition`: `==` cannot compare an int with a string"), "{e}");
+    let mut t = tree(
+        "blackboard: {n: 1}\ntrees:\n  Main:\n    sequence:\n      - script: {code: 'k := n * 2; j := k + 1'}\n      - script_condition: {code: 'j == 3'}\n",
+    );
+    assert_eq!(ticks(&mut t, 1)[0].0, Status::Success);
+    assert_eq!(
+        t.blackboard()
+            .slot_type(t.blackboard().slot_by_name("j").unwrap()),
+        haul_engine::PortType::Int
+    );
+}

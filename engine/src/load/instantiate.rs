@@ -8,7 +8,7 @@ use std::rc::Rc;
 use super::compile::{DNode, DPort, PortVal, What};
 use super::diag::{Diags, Loc};
 use super::literal::KeyRef;
-use super::script_flow::{Pending, pass1, pass2};
+use super::script_flow::{Pending, pass1, pass2, stored_types};
 use super::scripts::{ATTRIBUTES, FIRST_POST, ScriptSrc};
 use crate::blackboard::{Blackboard, SlotId};
 use crate::leaf::Leaf;
@@ -98,8 +98,11 @@ impl<'a, C: 'static> Instantiator<'a, C> {
         for (s, at) in facts.reads {
             self.usage[s.0 as usize].readers.push((PortType::Any, at));
         }
+        let mut writers = Vec::with_capacity(facts.writes.len());
         for (s, ty, at, lit) in facts.writes {
-            self.usage[s.0 as usize].writers.push((ty, at, lit));
+            let w = &mut self.usage[s.0 as usize].writers;
+            writers.push((s, w.len()));
+            w.push((ty, at, lit));
         }
         self.existing.extend(facts.existing);
         self.pending.push(Pending {
@@ -107,6 +110,7 @@ impl<'a, C: 'static> Instantiator<'a, C> {
             names,
             cond,
             what,
+            writers,
         });
         (self.pending.len() - 1) as u32
     }
@@ -428,8 +432,47 @@ impl<'a, C: 'static> Instantiator<'a, C> {
         }
     }
 
+    /// Types what scripts store from the types of what they read, until nothing changes: a
+    /// key written only by scripts (`k := n * 2`) gets the type they store.
+    fn infer_script_writes(&mut self) {
+        for _round in 0..8 {
+            let provisional: Vec<PortType> = self
+                .usage
+                .iter()
+                .map(|u| {
+                    u.writers
+                        .iter()
+                        .map(|w| w.0)
+                        .find(|t| *t != PortType::Any)
+                        .unwrap_or(PortType::Any)
+                })
+                .collect();
+            let types = |s: SlotId| {
+                provisional
+                    .get(s.0 as usize)
+                    .copied()
+                    .unwrap_or(PortType::Any)
+            };
+            let mut changed = false;
+            for p in &self.pending {
+                let stored = stored_types(p, &types);
+                for ((slot, i), ty) in p.writers.iter().zip(stored) {
+                    let w = &mut self.usage[slot.0 as usize].writers[*i];
+                    if w.0 == PortType::Any && ty != PortType::Any {
+                        w.0 = ty;
+                        changed = true;
+                    }
+                }
+            }
+            if !changed {
+                break;
+            }
+        }
+    }
+
     /// Checks the blackboard flow and, if nothing was reported, returns the tree.
     pub(crate) fn finish(mut self) -> Option<Tree<C>> {
+        self.infer_script_writes();
         for (i, u) in self.usage.iter().enumerate() {
             let slot = SlotId(i as u32);
             let name = self.bb.name(slot).to_string();

@@ -17,6 +17,8 @@ pub(crate) struct Pending {
     pub(crate) cond: bool,
     /// Names the script in messages (`` `_skipIf` ``, `` `code` of `script` ``).
     pub(crate) what: String,
+    /// Where each of its writes sits in the flow checks: `(slot, index in the slot's writers)`.
+    pub(crate) writers: Vec<(SlotId, usize)>,
 }
 
 /// The facts pass 1 found in one script.
@@ -79,7 +81,7 @@ pub(crate) fn pass1(
 struct Replay<'a> {
     names: &'a [Resolved],
     next: usize,
-    bb: &'a Blackboard,
+    types: &'a dyn Fn(SlotId) -> PortType,
 }
 
 impl Env for Replay<'_> {
@@ -89,16 +91,32 @@ impl Env for Replay<'_> {
         r
     }
     fn slot_type(&self, slot: SlotId) -> PortType {
-        self.bb.slot_type(slot)
+        (self.types)(slot)
     }
+}
+
+/// The types `p` stores, write by write (in pass 1's order), when keys have the types `types`:
+/// used to infer the type of keys that only scripts write (`k := n * 2`).
+pub(crate) fn stored_types(p: &Pending, types: &dyn Fn(SlotId) -> PortType) -> Vec<PortType> {
+    let mut env = Replay {
+        names: &p.names,
+        next: 0,
+        types,
+    };
+    lower(&p.src.ast, p.src.src.clone(), &mut env)
+        .writes
+        .iter()
+        .map(|w| w.ty)
+        .collect()
 }
 
 /// Pass 2: types and compiles `p` against the final key types; reports errors to `diags`.
 pub(crate) fn pass2(p: &Pending, bb: &Blackboard, diags: &mut Diags) -> Option<Program> {
+    let types = |s: SlotId| bb.slot_type(s);
     let mut env = Replay {
         names: &p.names,
         next: 0,
-        bb,
+        types: &types,
     };
     let l = lower(&p.src.ast, p.src.src.clone(), &mut env);
     let mut ok = l.errors.is_empty();
