@@ -307,11 +307,20 @@ impl<C> Tree<C> {
     /// Ticks one node and records its new status (BehaviorTree.CPP `executeTick`).
     pub(crate) fn tick_node(&mut self, id: usize, user: &mut C) -> Status {
         self.visited[id] = self.tick_no;
-        let s = if self.nodes[id].conds == NO_CONDS {
-            self.exec(id, user)
+        // Attributes cost one compare on nodes without them; `exec` keeps a single call site.
+        let with_conds = self.nodes[id].conds != NO_CONDS;
+        let pre = if with_conds {
+            self.check_pre_conditions(id, user)
         } else {
-            self.exec_with_conditions(id, user)
+            None
         };
+        let s = match pre {
+            Some(s) => s,
+            None => self.exec(id, user),
+        };
+        if with_conds {
+            self.check_post_conditions(id, s);
+        }
         self.returned[id] = s;
         self.set_status(id, s, Cause::Tick);
         s

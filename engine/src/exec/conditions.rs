@@ -28,8 +28,11 @@ impl<C> Tree<C> {
         self.conds[self.nodes[id].conds as usize].0[which]
     }
 
-    /// `checkPreConditions`: `Some(status)` overrides the tick (failure if a script failed).
-    fn check_pre_conditions(&mut self, id: usize, user: &mut C) -> Option<Status> {
+    /// `checkPreConditions` of a node with attributes: `Some(status)` overrides the tick
+    /// (failure if a script failed).
+    #[cold]
+    #[inline(never)]
+    pub(crate) fn check_pre_conditions(&mut self, id: usize, user: &mut C) -> Option<Status> {
         let status = self.nodes[id].status;
         for which in [FAILURE_IF, SUCCESS_IF, SKIP_IF, WHILE] {
             let prog = self.cond(id, which);
@@ -61,29 +64,29 @@ impl<C> Tree<C> {
         None
     }
 
-    /// `executeTick` of a node with attributes.
-    pub(crate) fn exec_with_conditions(&mut self, id: usize, user: &mut C) -> Status {
-        let s = match self.check_pre_conditions(id, user) {
-            Some(s) => s,
-            None => self.exec(id, user),
+    /// `checkPostConditions`: after a node with attributes returned `s`.
+    #[cold]
+    #[inline(never)]
+    pub(crate) fn check_post_conditions(&mut self, id: usize, s: Status) {
+        if !s.is_completed() {
+            return;
+        }
+        let which = if s == Status::Success {
+            ON_SUCCESS
+        } else {
+            ON_FAILURE
         };
-        if s.is_completed() {
-            let which = if s == Status::Success {
-                ON_SUCCESS
-            } else {
-                ON_FAILURE
-            };
-            for w in [which, POST] {
-                let prog = self.cond(id, w);
-                if prog != NO_CONDS {
-                    self.run_script(id, prog);
-                }
+        for w in [which, POST] {
+            let prog = self.cond(id, w);
+            if prog != NO_CONDS {
+                self.run_script(id, prog);
             }
         }
-        s
     }
 
     /// `haltNode`'s `_onHalted` script, after the node was halted.
+    #[cold]
+    #[inline(never)]
     pub(crate) fn run_on_halted(&mut self, id: usize) {
         let prog = self.cond(id, ON_HALTED);
         if prog != NO_CONDS {

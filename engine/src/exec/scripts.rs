@@ -37,6 +37,7 @@ impl<C> Tree<C> {
     }
 
     /// Runs program `prog` for node `id`; `false` (with a warning) if it failed.
+    #[inline(never)]
     pub(crate) fn run_script(&mut self, id: usize, prog: u32) -> bool {
         let Tree {
             scripts,
@@ -61,6 +62,7 @@ impl<C> Tree<C> {
 
     /// Evaluates program `prog` as a condition for node `id`; `None` (with a warning) if it
     /// failed.
+    #[inline(never)]
     pub(crate) fn test_script(&mut self, id: usize, prog: u32) -> Option<bool> {
         let Tree {
             scripts,
@@ -82,6 +84,7 @@ impl<C> Tree<C> {
     }
 
     /// `ScriptNode`: success, or failure if the script failed (BehaviorTree.CPP throws).
+    #[inline(never)]
     pub(super) fn tick_script(&mut self, id: usize, prog: u32) -> Status {
         if self.run_script(id, prog) {
             Status::Success
@@ -91,6 +94,7 @@ impl<C> Tree<C> {
     }
 
     /// `ScriptCondition`: success if the script is true.
+    #[inline(never)]
     pub(super) fn tick_script_condition(&mut self, id: usize, prog: u32) -> Status {
         match self.test_script(id, prog) {
             Some(true) => Status::Success,
@@ -101,6 +105,7 @@ impl<C> Tree<C> {
     /// `PreconditionNode`: the `if` script is evaluated until the child starts
     /// (`_children_running`, kept in `flag`); while false the node returns `else`. Like
     /// BehaviorTree.CPP, a halt does not clear `_children_running`.
+    #[inline(never)]
     pub(super) fn tick_precondition(&mut self, id: usize, user: &mut C) -> Status {
         let Kind::Precondition { prog, otherwise } = self.nodes[id].kind else {
             return Status::Failure;
