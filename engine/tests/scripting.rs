@@ -252,3 +252,28 @@ fn assignment_converts_int_into_float_keys() {
     assert_eq!(p.eval(&mut b), Ok(Value::Int(10)));
     assert_eq!(b.get_by_name("x"), Some(&Value::Int(10)));
 }
+
+/// Typed operands take the evaluator's scalar path, untyped ones (keys created by `:=` on a
+/// free-standing blackboard) the general one; both give the same values and errors.
+#[test]
+fn scalar_and_general_paths_agree() {
+    for (code, want) in [
+        ("u := 3; u * 2 + x > 8", Ok(Value::Bool(true))),
+        ("u := 3; (x * 2 + 1 > 7) && u <= 3", Ok(Value::Bool(false))),
+        ("u := 2.5; u + x", Ok(Value::Float(5.5))),
+        ("u := 2; x - u - 1 == 0 ? f : -f", Ok(Value::Float(1.5))),
+        ("u := 0; x / u", Err("division by zero".to_string())),
+        (
+            "u := 's'; ok && u",
+            Err("expected a bool or a number".to_string()),
+        ),
+    ] {
+        assert_eq!(run(code), want, "{code}");
+    }
+    let mut b = bb();
+    // A float key may hold an int written by a port; the scalar path reads it as the int.
+    b.define("g", PortType::Float, Some(Value::Int(2)));
+    let p = script::compile("g * 2 == 4 && g / 4 == 0.5", &mut b, &[]).unwrap();
+    assert_eq!(p.eval_bool(&mut b), Ok(true));
+    assert_eq!(p.eval(&mut b), Ok(Value::Bool(true)));
+}

@@ -54,6 +54,7 @@ pub(crate) struct Lowered {
 struct Lower<'e> {
     env: &'e mut dyn Env,
     ops: Vec<Op>,
+    scalar: Vec<bool>,
     reads: Vec<(SlotId, Span)>,
     writes: Vec<Write>,
     errors: Vec<ScriptError>,
@@ -62,6 +63,7 @@ struct Lower<'e> {
 impl Lower<'_> {
     fn push(&mut self, op: Op) -> u32 {
         self.ops.push(op);
+        self.scalar.push(false);
         (self.ops.len() - 1) as u32
     }
 
@@ -73,7 +75,17 @@ impl Lower<'_> {
         Ty::Any
     }
 
+    /// Lowers `e` and records whether its value is statically a bool or a number (such
+    /// operations run on the evaluator's scalar path).
     fn expr(&mut self, e: &Expr) -> (u32, Ty) {
+        let (i, t) = self.expr_op(e);
+        if let Some(s) = self.scalar.get_mut(i as usize) {
+            *s = matches!(t, Ty::Bool | Ty::Int | Ty::Float) && self.errors.is_empty();
+        }
+        (i, t)
+    }
+
+    fn expr_op(&mut self, e: &Expr) -> (u32, Ty) {
         match e {
             Expr::Lit(l, _) => {
                 let (v, t) = match l {
@@ -226,6 +238,7 @@ pub(crate) fn lower(script: &Script, src: Rc<str>, env: &mut dyn Env) -> Lowered
     let mut l = Lower {
         env,
         ops: Vec::new(),
+        scalar: Vec::new(),
         reads: Vec::new(),
         writes: Vec::new(),
         errors: Vec::new(),
@@ -240,6 +253,7 @@ pub(crate) fn lower(script: &Script, src: Rc<str>, env: &mut dyn Env) -> Lowered
     Lowered {
         program: Program {
             ops: l.ops.into_boxed_slice(),
+            scalar: l.scalar.into_boxed_slice(),
             stmts: stmts.into_boxed_slice(),
             src,
         },
