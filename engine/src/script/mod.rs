@@ -19,6 +19,7 @@ mod ast;
 mod eval;
 mod lower;
 mod parse;
+mod scalar;
 mod types;
 
 use std::rc::Rc;
