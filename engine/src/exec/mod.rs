@@ -15,6 +15,7 @@ use crate::tree::{Kind, Tree};
 
 impl<C> Tree<C> {
     /// Dispatches one tick of node `id` (its status is recorded by the caller).
+    #[inline(always)]
     pub(crate) fn exec(&mut self, id: usize, user: &mut C) -> Status {
         match self.nodes[id].kind {
             Kind::Sequence => self.tick_sequence(id, user, false),
