@@ -155,6 +155,28 @@ fn check() -> Vec<PortSpec> {
         PortSpec::input("value", PortType::Any, "literal to compare with"),
     ]
 }
+fn code() -> Vec<PortSpec> {
+    vec![PortSpec::input(
+        "code",
+        PortType::String,
+        "a script (`docs/tree-authoring.md`, \"Scripts and pre/post conditions\")",
+    )]
+}
+fn precondition() -> Vec<PortSpec> {
+    vec![
+        PortSpec::input(
+            "if",
+            PortType::String,
+            "a script: the condition to start the child",
+        ),
+        PortSpec::input(
+            "else",
+            PortType::Enum(&["failure", "success", "running", "skipped"]),
+            "the status returned while the condition is false",
+        )
+        .with_default(Value::Str("failure".into())),
+    ]
+}
 fn wait() -> Vec<PortSpec> {
     vec![PortSpec::input(
         "seconds",
@@ -442,6 +464,13 @@ pub static BUILTINS: &[BuiltinSpec] = &[
         "Ticks the child only if `entry` was written since this node last looked; else running."
     ),
     b!(
+        "precondition",
+        "decorator",
+        One,
+        precondition,
+        "Ticks the child if the `if` script holds (checked until the child starts), else returns `else`."
+    ),
+    b!(
         "keep_running_until_failure",
         "decorator",
         One,
@@ -484,6 +513,20 @@ pub static BUILTINS: &[BuiltinSpec] = &[
         None,
         entry,
         "Succeeds if `entry` was written since this node last looked, fails otherwise (or if unset)."
+    ),
+    b!(
+        "script",
+        "leaf",
+        None,
+        code,
+        "Runs the `code` script (assignments to keys); succeeds, or fails if the script fails."
+    ),
+    b!(
+        "script_condition",
+        "leaf",
+        None,
+        code,
+        "Succeeds if the `code` script is true, fails otherwise."
     ),
     b!(
         "wait",

@@ -9,6 +9,7 @@ use crate::blackboard::{Blackboard, SlotId};
 use crate::leaf::Leaf;
 use crate::load::diag::Loc;
 use crate::ports::Binding;
+use crate::script::Program;
 use crate::status::Status;
 use crate::trace::{Cause, TraceBuffer, TraceEvent};
 use crate::value::{PortType, Value};
@@ -111,6 +112,19 @@ pub(crate) enum Kind {
     WasEntryUpdated {
         entry: SlotId,
     },
+    /// `script`: runs program `prog` of [`Tree::scripts`].
+    Script {
+        prog: u32,
+    },
+    /// `script_condition`.
+    ScriptCondition {
+        prog: u32,
+    },
+    /// `precondition` (`flag` is BehaviorTree.CPP's `_children_running`).
+    Precondition {
+        prog: u32,
+        otherwise: Status,
+    },
     Leaf {
         index: u32,
         /// Synchronous (`register_sync`): run on every tick, as BehaviorTree.CPP's
@@ -139,7 +153,17 @@ pub(crate) struct Node {
     pub(crate) flag: bool,
     /// Status remembered by run_once.
     pub(crate) memo: Status,
+    /// Index in [`Tree::conds`] of the node's pre/post-condition attributes, or [`NO_CONDS`].
+    pub(crate) conds: u32,
 }
+
+/// [`Node::conds`] of a node without attributes.
+pub(crate) const NO_CONDS: u32 = u32::MAX;
+
+/// A node's attributes: program indices in [`Tree::scripts`] (or [`NO_CONDS`]), in the order
+/// of `load::scripts::ATTRIBUTES`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Conds(pub(crate) [u32; 8]);
 
 impl Node {
     pub(crate) fn new(kind: Kind) -> Self {
@@ -154,6 +178,7 @@ impl Node {
             t0_s: 0.0,
             flag: false,
             memo: Status::Idle,
+            conds: NO_CONDS,
         }
     }
 }
@@ -175,6 +200,10 @@ pub struct Tree<C> {
     pub(crate) meta: Vec<NodeMeta>,
     pub(crate) leaves: Vec<Box<dyn Leaf<C>>>,
     pub(crate) leaf_bindings: Vec<Box<[Binding]>>,
+    /// Compiled scripts (script nodes and attributes).
+    pub(crate) scripts: Vec<Program>,
+    /// Attributes of the nodes that have some.
+    pub(crate) conds: Vec<Conds>,
     pub(crate) bb: Blackboard,
     pub(crate) trace: TraceBuffer,
     /// Tick number of the last visit of each node, and of its last halt.
@@ -322,7 +351,20 @@ impl<C> Tree<C> {
     /// Ticks one node and records its new status (BehaviorTree.CPP `executeTick`).
     pub(crate) fn tick_node(&mut self, id: usize, user: &mut C) -> Status {
         self.visited[id] = self.tick_no;
-        let s = self.exec(id, user);
+        // Attributes cost one compare on nodes without them; `exec` keeps a single call site.
+        let with_conds = self.nodes[id].conds != NO_CONDS;
+        let pre = if with_conds {
+            self.check_pre_conditions(id, user)
+        } else {
+            None
+        };
+        let s = match pre {
+            Some(s) => s,
+            None => self.exec(id, user),
+        };
+        if with_conds {
+            self.check_post_conditions(id, s);
+        }
         self.returned[id] = s;
         // "Preserve the IDLE state if skipped, but communicate SKIPPED to parent"
         // (BehaviorTree.CPP `TreeNode::executeTick`): a skipped node keeps its status.
@@ -339,6 +381,9 @@ impl<C> Tree<C> {
             self.halted[id] = self.tick_no;
             self.halt_running(id, user);
             self.set_status(id, Status::Idle, Cause::Halt);
+            if self.nodes[id].conds != NO_CONDS {
+                self.run_on_halted(id);
+            }
         } else {
             self.set_status(id, Status::Idle, Cause::Reset);
         }

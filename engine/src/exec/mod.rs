@@ -6,11 +6,13 @@
 //! does the same (one attempt, cycle or child per tick). `sequence` and `fallback` go on in
 //! the same tick.
 
+mod conditions;
 mod controls;
 mod decorators;
 mod leaves;
 mod loops;
 mod more_controls;
+mod scripts;
 mod updated;
 
 pub(crate) use loops::queue_of;
@@ -20,6 +22,7 @@ use crate::tree::{Kind, Tree};
 
 impl<C> Tree<C> {
     /// Dispatches one tick of node `id` (its status is recorded by the caller).
+    #[inline(always)]
     pub(crate) fn exec(&mut self, id: usize, user: &mut C) -> Status {
         match self.nodes[id].kind {
             Kind::Sequence => self.tick_sequence(id, user, false, false),
@@ -61,6 +64,9 @@ impl<C> Tree<C> {
             Kind::Set { .. } => self.tick_set(id),
             Kind::Check { .. } => self.tick_check(id),
             Kind::Wait { .. } => self.tick_wait(id),
+            Kind::Script { prog } => self.tick_script(id, prog),
+            Kind::ScriptCondition { prog } => self.tick_script_condition(id, prog),
+            Kind::Precondition { .. } => self.tick_precondition(id, user),
             Kind::Unset { key } => {
                 self.bb.unset(key);
                 Status::Success

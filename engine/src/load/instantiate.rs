@@ -8,14 +8,17 @@ use std::rc::Rc;
 use super::compile::{DNode, DPort, PortVal, What};
 use super::diag::{Diags, Loc};
 use super::literal::KeyRef;
+use super::script_flow::{Pending, pass1, pass2, stored_types};
+use super::scripts::{ATTRIBUTES, FIRST_POST, ScriptSrc};
 use crate::blackboard::{Blackboard, SlotId};
 use crate::leaf::Leaf;
 use crate::names::closest;
 use crate::ports::{Binding, PortDir, PortIndex};
 use crate::registry::Registry;
+use crate::script::Resolved;
 use crate::status::Status;
 use crate::trace::TraceBuffer;
-use crate::tree::{CmpOp, Kind, Node, NodeMeta, Tree};
+use crate::tree::{CmpOp, Conds, Kind, NO_CONDS, Node, NodeMeta, Tree};
 use crate::value::{PortType, Value};
 
 /// Most nodes in one instantiated tree (subtrees expanded).
@@ -51,6 +54,11 @@ pub(crate) struct Instantiator<'a, C> {
     usage: Vec<Usage>,
     scopes: Vec<Scope>,
     too_big: bool,
+    /// Scripts after pass 1, in program-index order.
+    pending: Vec<Pending>,
+    /// Script writes with `=` / `op=`: the key must be created by something else.
+    existing: Vec<(SlotId, Loc, &'static str)>,
+    conds: Vec<Conds>,
 }
 
 impl<'a, C: 'static> Instantiator<'a, C> {
@@ -77,7 +85,38 @@ impl<'a, C: 'static> Instantiator<'a, C> {
                 autoremap_to: None,
             }],
             too_big: false,
+            pending: vec![],
+            existing: vec![],
+            conds: vec![],
         }
+    }
+
+    /// Pass 1 of a script of a node in `scope`: its names resolved, its reads and writes added
+    /// to the flow checks. Returns its program index.
+    fn script(&mut self, scope: usize, src: &ScriptSrc, cond: bool, what: String) -> u32 {
+        let registry = self.registry;
+        let (names, facts) = pass1(src, &mut |name, root| match registry.script_enum(name) {
+            Some(v) => Resolved::Enum(v),
+            None => Resolved::Slot(self.slot(if root { 0 } else { scope }, name)),
+        });
+        for (s, at) in facts.reads {
+            self.usage[s.0 as usize].readers.push((PortType::Any, at));
+        }
+        let mut writers = Vec::with_capacity(facts.writes.len());
+        for (s, ty, at, lit) in facts.writes {
+            let w = &mut self.usage[s.0 as usize].writers;
+            writers.push((s, w.len()));
+            w.push((ty, at, lit));
+        }
+        self.existing.extend(facts.existing);
+        self.pending.push(Pending {
+            src: src.clone(),
+            names,
+            cond,
+            what,
+            writers,
+        });
+        (self.pending.len() - 1) as u32
     }
 
     fn slot(&mut self, scope: usize, key: &str) -> SlotId {
@@ -239,7 +278,7 @@ impl<'a, C: 'static> Instantiator<'a, C> {
                     .iter()
                     .map(|p| self.bind(scope, p, written.as_ref()))
                     .collect();
-                self.builtin_kind(b.name, d, binds)
+                self.builtin_kind(b.name, d, binds, scope)
             }
             What::Leaf(i) => {
                 let (spec, factory) = &self.registry.entries[*i];
@@ -273,6 +312,16 @@ impl<'a, C: 'static> Instantiator<'a, C> {
                 }
             }
         };
+        if let (Some(attrs), false) = (&d.attrs, matches!(d.what, What::Invalid)) {
+            let mut c = [NO_CONDS; 8];
+            for (i, a) in attrs.iter().enumerate() {
+                if let Some(src) = a {
+                    c[i] = self.script(scope, src, i < FIRST_POST, format!("`{}`", ATTRIBUTES[i]));
+                }
+            }
+            self.conds.push(Conds(c));
+            self.nodes[id as usize].conds = (self.conds.len() - 1) as u32;
+        }
         let n = &mut self.nodes[id as usize];
         n.kind = kind;
         if matches!(
@@ -299,7 +348,7 @@ impl<'a, C: 'static> Instantiator<'a, C> {
         id
     }
 
-    fn builtin_kind(&mut self, name: &str, d: &DNode, b: Vec<Binding>) -> Kind {
+    fn builtin_kind(&mut self, name: &str, d: &DNode, b: Vec<Binding>, scope: usize) -> Kind {
         let lit = |i: usize| match b.get(i) {
             Some(Binding::Literal(v)) => Some(v.clone()),
             _ => None,
@@ -431,12 +480,74 @@ impl<'a, C: 'static> Instantiator<'a, C> {
                 }
             }
             "wait" => Kind::Wait { seconds: at(0) },
+            "script" | "script_condition" | "precondition" => {
+                let Some(src) = &d.script else {
+                    return Kind::AlwaysFailure;
+                };
+                let port = if name == "precondition" { "if" } else { "code" };
+                let prog = self.script(
+                    scope,
+                    src,
+                    name != "script",
+                    format!("`{port}` of `{name}`"),
+                );
+                match name {
+                    "script" => Kind::Script { prog },
+                    "script_condition" => Kind::ScriptCondition { prog },
+                    _ => Kind::Precondition {
+                        prog,
+                        otherwise: match lit(1) {
+                            Some(Value::Str(s)) => Status::from_name(&s).unwrap_or(Status::Failure),
+                            _ => Status::Failure,
+                        },
+                    },
+                }
+            }
             _ => Kind::AlwaysFailure,
+        }
+    }
+
+    /// Types what scripts store from the types of what they read, until nothing changes: a
+    /// key written only by scripts (`k := n * 2`) gets the type they store.
+    fn infer_script_writes(&mut self) {
+        for _round in 0..8 {
+            let provisional: Vec<PortType> = self
+                .usage
+                .iter()
+                .map(|u| {
+                    u.writers
+                        .iter()
+                        .map(|w| w.0)
+                        .find(|t| *t != PortType::Any)
+                        .unwrap_or(PortType::Any)
+                })
+                .collect();
+            let types = |s: SlotId| {
+                provisional
+                    .get(s.0 as usize)
+                    .copied()
+                    .unwrap_or(PortType::Any)
+            };
+            let mut changed = false;
+            for p in &self.pending {
+                let stored = stored_types(p, &types);
+                for ((slot, i), ty) in p.writers.iter().zip(stored) {
+                    let w = &mut self.usage[slot.0 as usize].writers[*i];
+                    if w.0 == PortType::Any && ty != PortType::Any {
+                        w.0 = ty;
+                        changed = true;
+                    }
+                }
+            }
+            if !changed {
+                break;
+            }
         }
     }
 
     /// Checks the blackboard flow and, if nothing was reported, returns the tree.
     pub(crate) fn finish(mut self) -> Option<Tree<C>> {
+        self.infer_script_writes();
         for (i, u) in self.usage.iter().enumerate() {
             let slot = SlotId(i as u32);
             let name = self.bb.name(slot).to_string();
@@ -506,6 +617,23 @@ impl<'a, C: 'static> Instantiator<'a, C> {
             };
             self.bb.set_type(slot, ty);
         }
+        for (slot, at, op) in &self.existing {
+            let by_existing = self.existing.iter().filter(|e| e.0 == *slot).count();
+            if self.usage[slot.0 as usize].writers.len() <= by_existing {
+                let name = self.bb.name(*slot).to_string();
+                self.diags.err(
+                    at,
+                    format!("`{op}` assigns the existing key `{name}`, but nothing creates it"),
+                    Some(format!("create it with `{name} := ...`, an output port or an initial value under `blackboard:`")),
+                );
+            }
+        }
+        let mut scripts = Vec::with_capacity(self.pending.len());
+        for p in &self.pending {
+            if let Some(prog) = pass2(p, &self.bb, self.diags) {
+                scripts.push(prog);
+            }
+        }
         if !self.diags.is_empty() {
             return None;
         }
@@ -522,6 +650,8 @@ impl<'a, C: 'static> Instantiator<'a, C> {
             meta: self.meta,
             leaves: self.leaves,
             leaf_bindings: self.leaf_bindings,
+            scripts,
+            conds: self.conds,
             bb: self.bb,
             trace: TraceBuffer::default(),
             visited: vec![0; n],
