@@ -88,7 +88,9 @@ impl<C: 'static> Registry<C> {
                 spec.name
             )));
         }
-        if builtins::find(spec.name).is_some() || spec.name == "subtree" {
+        if builtins::find(spec.name).is_some()
+            || matches!(spec.name, "subtree" | "state_machine" | "state")
+        {
             return Err(RegistryError(format!(
                 "leaf name `{}` is a built-in node",
                 spec.name
@@ -155,10 +157,11 @@ impl<C: 'static> Registry<C> {
         self.entries.iter().map(|(s, _)| s)
     }
 
-    /// Every known node type name: built-ins, `subtree`, then registered leaves.
+    /// Every known node type name: built-ins, `subtree`, `state_machine`, then registered leaves.
     pub fn all_names(&self) -> Vec<&'static str> {
         let mut v: Vec<&'static str> = BUILTINS.iter().map(|b| b.name).collect();
         v.push("subtree");
+        v.push("state_machine");
         v.extend(self.entries.iter().map(|(s, _)| s.name));
         v
     }
@@ -206,6 +209,45 @@ impl<C: 'static> Registry<C> {
                     "    {:<12} {:<5} {:<22} {:<16} remapping: inner key -> \"{{outer_key}}\" or a literal",
                     "ports", "in", "map", "default {}"
                 );
+                let _ = writeln!(
+                    out,
+                    "state_machine  [one child per state]  Runs the `initial` state's child, then follows `on:` transitions by outcome until one ends the machine (docs/tree-authoring.md, State machines)."
+                );
+                for (f, ty, def, doc) in [
+                    (
+                        "name",
+                        "string",
+                        "none",
+                        "optional name, in traces and errors",
+                    ),
+                    ("initial", "string", "required", "the state entered first"),
+                    (
+                        "states",
+                        "map",
+                        "required",
+                        "state name -> {child: NODE, on: {OUTCOME: STATE|success|failure}, outcome: \"{key}\"}",
+                    ),
+                    (
+                        "  child",
+                        "node",
+                        "required",
+                        "the node the state runs (a subtree too)",
+                    ),
+                    (
+                        "  on",
+                        "map",
+                        "required",
+                        "outcome -> next state, or success|failure to end; `success` and `failure` are required",
+                    ),
+                    (
+                        "  outcome",
+                        "key",
+                        "none",
+                        "\"{key}\" holding an outcome name when the child completes; used if `on` has it",
+                    ),
+                ] {
+                    let _ = writeln!(out, "    {f:<12} {:<5} {ty:<22} {def:<16} {doc}", "in");
+                }
             }
             let _ = writeln!(out);
         }

@@ -62,6 +62,13 @@ pub(crate) enum Kind {
     },
     KeepRunningUntilFailure,
     SubTree,
+    /// `state_machine`: children are `State` nodes; `cursor` is the active state.
+    StateMachine {
+        rows: Box<[crate::exec::StateRow]>,
+        initial: u32,
+    },
+    /// One state of a machine: runs its only child (`n` is the tick it was last entered in).
+    State,
     AlwaysSuccess,
     AlwaysFailure,
     Scripted {

@@ -84,6 +84,8 @@ impl<C> Tree<C> {
         for (i, m) in self.meta.iter().enumerate() {
             let shape = match self.nodes[i].kind {
                 Kind::SubTree => "folder",
+                Kind::StateMachine { .. } => "component",
+                Kind::State => "box, style=rounded",
                 _ if self.nodes[i].count > 1 => "box",
                 _ if self.nodes[i].count == 1 => "hexagon",
                 _ => "ellipse",
@@ -100,8 +102,44 @@ impl<C> Tree<C> {
                 let _ = writeln!(out, "  n{i} -> n{};", self.child_ids[n.first as usize + k]);
             }
         }
+        self.dot_transitions(&mut out);
         out.push_str("}\n");
         out
+    }
+
+    /// State-machine transitions as dashed edges between state nodes, labelled by outcome;
+    /// `success` / `failure` endings go to one terminal node per machine and outcome.
+    fn dot_transitions(&self, out: &mut String) {
+        use crate::exec::Next;
+        for (i, n) in self.nodes.iter().enumerate() {
+            let Kind::StateMachine { rows, .. } = &n.kind else {
+                continue;
+            };
+            for end in ["success", "failure"] {
+                let _ = writeln!(
+                    out,
+                    "  n{i}_{end} [label=\"{end}\", shape=doublecircle, fontsize=10];"
+                );
+            }
+            for (k, row) in rows.iter().enumerate() {
+                let from = self.child(i, k);
+                let mut edges: Vec<(&str, Next)> =
+                    vec![("success", row.on_success), ("failure", row.on_failure)];
+                edges.extend(row.named.iter().map(|(o, t)| (&**o, *t)));
+                for (label, t) in edges {
+                    let to = match t {
+                        Next::State(j) => format!("n{}", self.child(i, j as usize)),
+                        Next::Success => format!("n{i}_success"),
+                        Next::Failure => format!("n{i}_failure"),
+                    };
+                    let label = label.replace('"', "\\\"");
+                    let _ = writeln!(
+                        out,
+                        "  n{from} -> {to} [style=dashed, label=\"{label}\", constraint=false];"
+                    );
+                }
+            }
+        }
     }
 
     /// Source location of node `index` (file:line:column of its YAML).

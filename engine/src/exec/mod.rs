@@ -7,6 +7,9 @@
 mod controls;
 mod decorators;
 mod leaves;
+mod state_machine;
+
+pub(crate) use state_machine::{Next, StateRow};
 
 use crate::status::Status;
 use crate::tree::{Kind, Tree};
@@ -33,10 +36,11 @@ impl<C> Tree<C> {
             Kind::Delay { .. } => self.tick_delay(id, user),
             Kind::RunOnce { then_skip } => self.tick_run_once(id, user, then_skip),
             Kind::KeepRunningUntilFailure => self.tick_keep_running(id, user),
-            Kind::SubTree => {
+            Kind::SubTree | Kind::State => {
                 let c = self.child(id, 0);
                 self.tick_node(c, user)
             }
+            Kind::StateMachine { .. } => self.tick_state_machine(id, user),
             Kind::AlwaysSuccess => Status::Success,
             Kind::AlwaysFailure => Status::Failure,
             Kind::Scripted { .. } => self.tick_scripted(id),
@@ -55,9 +59,10 @@ impl<C> Tree<C> {
             // SequenceWithMemory::halt keeps its index in BehaviorTree.CPP v4.
             Kind::SequenceWithMemory | Kind::RunOnce { .. } => {}
             Kind::Sequence | Kind::Fallback | Kind::IfThenElse => node.cursor = 0,
-            Kind::ReactiveSequence | Kind::ReactiveFallback | Kind::Switch { .. } => {
-                node.cursor = -1
-            }
+            Kind::ReactiveSequence
+            | Kind::ReactiveFallback
+            | Kind::Switch { .. }
+            | Kind::StateMachine { .. } => node.cursor = -1,
             Kind::Parallel { .. } | Kind::Retry { .. } | Kind::Repeat { .. } => {
                 node.n = 0;
                 node.m = 0;

@@ -40,6 +40,8 @@ pub(crate) enum What {
         tree_loc: Loc,
         remap: Vec<(String, PortVal, Loc)>,
     },
+    /// A state machine (`load/fsm.rs`); its children are the states' children, in order.
+    StateMachine(Rc<super::fsm::FsmDef>),
     /// Broken node: already reported; instantiated as a failing leaf only to keep checking.
     Invalid,
 }
@@ -65,7 +67,7 @@ pub(crate) struct Compiler<'a, C> {
 const STRUCT_KEYS: [&str; 3] = ["name", "children", "child"];
 
 impl<C: 'static> Compiler<'_, C> {
-    fn l(&self, n: &YNode) -> Loc {
+    pub(super) fn l(&self, n: &YNode) -> Loc {
         loc(&self.file, n)
     }
 
@@ -130,6 +132,9 @@ impl<C: 'static> Compiler<'_, C> {
         };
         if ty == "subtree" {
             return self.subtree(n, ty_node, body);
+        }
+        if ty == "state_machine" {
+            return self.state_machine(n, ty_node, body, depth);
         }
         let (what, specs, children_rule): (What, Vec<PortSpec>, ChildCount) =
             if let Some(b) = builtins::find(ty) {

@@ -8,6 +8,7 @@ mod builtin_rules;
 pub(crate) mod compile;
 pub mod diag;
 pub(crate) mod document;
+pub(crate) mod fsm;
 pub(crate) mod instantiate;
 pub(crate) mod literal;
 pub(crate) mod yaml;
