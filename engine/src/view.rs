@@ -142,6 +142,42 @@ impl<C> Tree<C> {
         }
     }
 
+    /// A canonical dump of the tree's structure and parameters (not its source locations):
+    /// each node's path, type, name and load-time parameters, each leaf's port bindings, and
+    /// every blackboard slot with its type and initial value. Two loads of the same tree, from
+    /// YAML or from XML, give the same dump.
+    pub fn structure(&self) -> String {
+        let mut out = String::new();
+        for (i, m) in self.meta.iter().enumerate() {
+            let n = &self.nodes[i];
+            let _ = write!(
+                out,
+                "{} {} {:?} children={}",
+                m.path, m.type_name, m.name, n.count
+            );
+            match &n.kind {
+                Kind::Leaf { index } => {
+                    let _ = write!(out, " ports={:?}", self.leaf_bindings[*index as usize]);
+                }
+                k => {
+                    let _ = write!(out, " {k:?}");
+                }
+            }
+            out.push('\n');
+        }
+        for i in 0..self.bb.len() {
+            let s = crate::blackboard::SlotId(i as u32);
+            let _ = writeln!(
+                out,
+                "slot {} {} {:?}",
+                self.bb.name(s),
+                self.bb.slot_type(s).name(),
+                self.bb.get(s)
+            );
+        }
+        out
+    }
+
     /// Source location of node `index` (file:line:column of its YAML).
     pub fn node_loc(&self, index: u32) -> Option<String> {
         self.meta.get(index as usize).map(|m| m.loc.to_string())

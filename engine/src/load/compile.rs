@@ -39,6 +39,8 @@ pub(crate) enum What {
         tree: String,
         tree_loc: Loc,
         remap: Vec<(String, PortVal, Loc)>,
+        /// Keys not remapped resolve in the parent's scope (BehaviorTree.CPP `_autoremap`).
+        autoremap: bool,
     },
     /// A state machine (`load/fsm.rs`); its children are the states' children, in order.
     StateMachine(Rc<super::fsm::FsmDef>),
@@ -352,8 +354,17 @@ impl<C: 'static> Compiler<'_, C> {
         let mut tree = None;
         let mut name = None;
         let mut remap = Vec::new();
+        let mut autoremap = false;
         for (k, v) in m {
             match k.scalar() {
+                Some("autoremap") => match v.as_bool() {
+                    Some(b) => autoremap = b,
+                    None => self.diags.err(
+                        &self.l(v),
+                        format!("`autoremap` is true or false, found {}", v.describe()),
+                        None,
+                    ),
+                },
                 Some("tree") => match v.scalar().filter(|_| !v.is_null()) {
                     Some(t) => tree = Some((t.to_string(), self.l(v))),
                     None => self.diags.err(
@@ -403,11 +414,13 @@ impl<C: 'static> Compiler<'_, C> {
                     ),
                 },
                 Some(other) => {
-                    let hint = closest(other, ["tree", "name", "ports"])
+                    let hint = closest(other, ["tree", "name", "ports", "autoremap"])
                         .map(|c| format!("did you mean `{c}`?"));
                     self.diags.err(
                         &self.l(k),
-                        format!("`subtree` has no field `{other}` (fields: tree, name, ports)"),
+                        format!(
+                            "`subtree` has no field `{other}` (fields: tree, name, ports, autoremap)"
+                        ),
                         hint.or(Some("remapped keys go under `ports:`".into())),
                     );
                 }
@@ -427,6 +440,7 @@ impl<C: 'static> Compiler<'_, C> {
                 tree,
                 tree_loc,
                 remap,
+                autoremap,
             },
             ports: vec![],
             children: vec![],

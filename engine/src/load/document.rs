@@ -5,8 +5,11 @@ use std::path::{Path, PathBuf};
 use std::rc::Rc;
 
 use super::diag::{Diags, Loc};
+use super::xml_dom;
+use super::xml_in::XmlReader;
 use super::yaml::{self, YKind, YNode};
 use crate::names::closest;
+use crate::registry::LeafSpec;
 
 /// Files larger than this are refused (a mission tree is a few kB).
 const MAX_FILE_BYTES: usize = 4 << 20;
@@ -70,15 +73,49 @@ pub(crate) struct Reader<'d> {
     pub(crate) diags: &'d mut Diags,
     pub(crate) lib: Library,
     seen: HashSet<PathBuf>,
+    /// Registered leaves, for finding XML IDs and splitting XML list values.
+    leaves: Vec<&'d LeafSpec>,
+}
+
+/// True if the file is BehaviorTree.CPP XML (by extension, or by its first character).
+fn is_xml(file: &str, text: &str) -> bool {
+    file.ends_with(".xml")
+        || text
+            .trim_start_matches('\u{feff}')
+            .trim_start()
+            .starts_with('<')
 }
 
 impl<'d> Reader<'d> {
-    pub(crate) fn new(diags: &'d mut Diags) -> Self {
+    pub(crate) fn new(diags: &'d mut Diags, leaves: Vec<&'d LeafSpec>) -> Self {
         Reader {
             diags,
             lib: Library::default(),
             seen: HashSet::new(),
+            leaves,
         }
+    }
+
+    /// Reads XML text into the located document the YAML path builds.
+    fn xml(&mut self, text: &str, file: &Rc<str>, top: bool) -> Option<YNode> {
+        let root = match xml_dom::parse(text) {
+            Ok(r) => r,
+            Err(e) => {
+                let l = Loc {
+                    file: file.clone(),
+                    line: e.line.max(1),
+                    col: e.col.max(1),
+                };
+                self.diags.err(&l, e.message, None);
+                return None;
+            }
+        };
+        XmlReader {
+            diags: self.diags,
+            file: file.clone(),
+            leaves: &self.leaves,
+        }
+        .document(&root, top)
     }
 
     /// Reads a file from disk (and its includes).
@@ -165,7 +202,15 @@ impl<'d> Reader<'d> {
             );
             return;
         }
-        let root = match yaml::parse(text) {
+        let parsed = if is_xml(&file, text) {
+            match self.xml(text, &file, top) {
+                Some(r) => Ok(Some(r)),
+                None => return,
+            }
+        } else {
+            yaml::parse(text)
+        };
+        let root = match parsed {
             Ok(Some(r)) => r,
             Ok(None) => {
                 self.diags.err(

@@ -32,6 +32,8 @@ struct Usage {
 }
 
 struct Scope {
+    /// With `autoremap`, the scope keys that are not remapped resolve in.
+    parent: Option<usize>,
     prefix: String,
     keys: HashMap<String, SlotId>,
     used: HashSet<String>,
@@ -70,6 +72,7 @@ impl<'a, C: 'static> Instantiator<'a, C> {
             bb: Blackboard::default(),
             usage: vec![],
             scopes: vec![Scope {
+                parent: None,
                 prefix: String::new(),
                 keys: HashMap::new(),
                 used: HashSet::new(),
@@ -79,6 +82,20 @@ impl<'a, C: 'static> Instantiator<'a, C> {
     }
 
     fn slot(&mut self, scope: usize, key: &str) -> SlotId {
+        self.scopes[scope].used.insert(key.to_string());
+        if let Some(s) = self.scopes[scope].keys.get(key) {
+            return *s;
+        }
+        if let Some(p) = self.scopes[scope].parent {
+            let s = self.slot(p, key);
+            self.scopes[scope].keys.insert(key.to_string(), s);
+            return s;
+        }
+        self.own_slot(scope, key)
+    }
+
+    /// A key private to `scope` (literal remaps, even under `autoremap`).
+    fn own_slot(&mut self, scope: usize, key: &str) -> SlotId {
         self.scopes[scope].used.insert(key.to_string());
         if let Some(s) = self.scopes[scope].keys.get(key) {
             return *s;
@@ -168,12 +185,18 @@ impl<'a, C: 'static> Instantiator<'a, C> {
                 self.nodes[id as usize].cursor = -1;
                 return id;
             }
-            What::SubTree { tree, remap, .. } => {
+            What::SubTree {
+                tree,
+                remap,
+                autoremap,
+                ..
+            } => {
                 let Some(def) = self.defs.get(tree) else {
                     return id;
                 };
                 let inner = self.scopes.len();
                 self.scopes.push(Scope {
+                    parent: autoremap.then_some(scope),
                     prefix: path.to_string(),
                     keys: HashMap::new(),
                     used: HashSet::new(),
@@ -185,7 +208,7 @@ impl<'a, C: 'static> Instantiator<'a, C> {
                             self.scopes[inner].keys.insert(k.clone(), s);
                         }
                         PortVal::Literal(x) => {
-                            let s = self.slot(inner, k);
+                            let s = self.own_slot(inner, k);
                             self.scopes[inner].used.remove(k);
                             self.usage[s.0 as usize].writers.push((
                                 x.port_type(),

@@ -11,6 +11,10 @@ pub(crate) mod document;
 pub(crate) mod fsm;
 pub(crate) mod instantiate;
 pub(crate) mod literal;
+pub(crate) mod xml_dom;
+pub(crate) mod xml_in;
+pub(crate) mod xml_names;
+pub(crate) mod xml_out;
 pub(crate) mod yaml;
 
 use std::collections::{HashMap, VecDeque};
@@ -49,15 +53,32 @@ impl<'r, C: 'static> Loader<'r, C> {
         Loader { registry }
     }
 
-    /// Loads, checks and instantiates the main tree of the file at `path`.
+    /// Loads, checks and instantiates the main tree of the file at `path` (YAML, or
+    /// BehaviorTree.CPP v4 XML when the file ends in `.xml` or starts with `<`).
     pub fn load_file(&self, path: &Path) -> Result<Tree<C>, LoadError> {
+        self.file(path, false).map(|(t, _)| t)
+    }
+
+    /// Loads and checks the file at `path` like [`Loader::load_file`], and returns its trees
+    /// as BehaviorTree.CPP v4 XML (with a `TreeNodesModel` of the haul nodes it uses).
+    pub fn file_to_xml(&self, path: &Path) -> Result<String, LoadError> {
+        self.file(path, true).map(|(_, x)| x.unwrap_or_default())
+    }
+
+    /// Like [`Loader::file_to_xml`], for text labelled `file_name`.
+    pub fn str_to_xml(&self, text: &str, file_name: &str) -> Result<String, LoadError> {
+        self.bytes(text.as_bytes(), file_name, true)
+            .map(|(_, x)| x.unwrap_or_default())
+    }
+
+    fn file(&self, path: &Path, xml: bool) -> Result<(Tree<C>, Option<String>), LoadError> {
         let mut diags = Diags::default();
         let lib = {
-            let mut r = Reader::new(&mut diags);
+            let mut r = Reader::new(&mut diags, self.registry.leaves().collect());
             r.read_file(path, None, 0);
             r.lib
         };
-        self.finish(lib, diags, &Rc::from(path.display().to_string()))
+        self.finish(lib, diags, &Rc::from(path.display().to_string()), xml)
     }
 
     /// Loads from text; `file_name` labels locations, and `include:` paths resolve relative to
@@ -68,18 +89,33 @@ impl<'r, C: 'static> Loader<'r, C> {
 
     /// Like [`Loader::load_str`], for bytes that may not be UTF-8.
     pub fn load_bytes(&self, bytes: &[u8], file_name: &str) -> Result<Tree<C>, LoadError> {
+        self.bytes(bytes, file_name, false).map(|(t, _)| t)
+    }
+
+    fn bytes(
+        &self,
+        bytes: &[u8],
+        file_name: &str,
+        xml: bool,
+    ) -> Result<(Tree<C>, Option<String>), LoadError> {
         let mut diags = Diags::default();
         let file: Rc<str> = Rc::from(file_name);
         let lib = {
-            let mut r = Reader::new(&mut diags);
+            let mut r = Reader::new(&mut diags, self.registry.leaves().collect());
             let dir = Path::new(file_name).parent().map(Path::to_path_buf);
             r.read_bytes(bytes, file.clone(), dir, true, 0);
             r.lib
         };
-        self.finish(lib, diags, &file)
+        self.finish(lib, diags, &file, xml)
     }
 
-    fn finish(&self, lib: Library, mut diags: Diags, file: &Rc<str>) -> Result<Tree<C>, LoadError> {
+    fn finish(
+        &self,
+        lib: Library,
+        mut diags: Diags,
+        file: &Rc<str>,
+        xml: bool,
+    ) -> Result<(Tree<C>, Option<String>), LoadError> {
         let top = lib.top.clone().unwrap_or(Loc {
             file: file.clone(),
             line: 1,
@@ -134,19 +170,23 @@ impl<'r, C: 'static> Loader<'r, C> {
                 None
             }
         };
-        let tree = match main {
+        let mut initial: Vec<(String, crate::value::Value)> = Vec::new();
+        let tree = match &main {
             Some(name) if !recursive => {
                 let mut inst = Instantiator::new(self.registry, &defs, &mut diags);
                 for (k, v, f) in &lib.blackboard {
                     let at = document::loc(f, v);
                     match infer(v) {
-                        Ok(x) => inst.initial(k, x, at),
+                        Ok(x) => {
+                            initial.push((k.clone(), x.clone()));
+                            inst.initial(k, x, at)
+                        }
                         Err(e) => inst
                             .diags
                             .err(&at, format!("initial value of `{k}`: {e}"), None),
                     }
                 }
-                let root = &defs[&name];
+                let root = &defs[name];
                 let seg = root.name.clone().unwrap_or_else(|| root.type_name.clone());
                 inst.build(root, 0, Rc::from(format!("{name}/{seg}")), 0);
                 inst.finish()
@@ -154,7 +194,19 @@ impl<'r, C: 'static> Loader<'r, C> {
             _ => None,
         };
         match tree {
-            Some(t) if diags.is_empty() => Ok(t),
+            Some(t) if diags.is_empty() => {
+                let text = xml.then(|| {
+                    let trees: Vec<(&str, &DNode)> =
+                        order.iter().map(|(n, _)| (n.as_str(), &defs[n])).collect();
+                    xml_out::write(
+                        self.registry,
+                        &trees,
+                        main.as_deref().unwrap_or_default(),
+                        &initial,
+                    )
+                });
+                Ok((t, text))
+            }
             _ => {
                 if diags.is_empty() {
                     diags.err(&top, "the tree could not be built", None);
