@@ -23,6 +23,9 @@ Examples:
   bt-run trees/tumble.yaml --object panel               # tumbling, a YAML-only strategy
   bt-run --list-nodes
   bt-run trees/examples/hello.yaml --dot | dot -Tsvg > hello.svg
+  bt-run trees/examples/hello.xml                       # BehaviorTree.CPP v4 XML in
+  bt-run trees/carry.yaml --to-xml /tmp/carry.xml       # ... and out (Groot2 opens it)
+  bt-run trees/examples/carry_fsm.yaml --check          # load and check only
 
 Trees live in trees/ (trees/carry.yaml, trees/strategies/, trees/examples/); the format is
 described in docs/tree-authoring.md and the trace in docs/trace-format.md. Objects live in
@@ -42,8 +45,8 @@ Exit codes:
 #[derive(Parser, Debug)]
 #[command(name = "bt-run", version, about, after_help = AFTER_HELP)]
 pub struct Args {
-    /// The tree file (YAML). Not needed with --list-nodes.
-    #[arg(value_name = "TREE.yaml", required_unless_present = "list_nodes")]
+    /// The tree file: YAML, or BehaviorTree.CPP v4 XML (`.xml`). Not needed with --list-nodes.
+    #[arg(value_name = "TREE.yaml|TREE.xml", required_unless_present = "list_nodes")]
     pub tree: Option<PathBuf>,
     /// Object to carry: a catalog name (e.g. drawer) or a path; passed to the simulator.
     #[arg(long, value_name = "NAME|PATH")]
@@ -69,6 +72,15 @@ pub struct Args {
     /// Print the tree as Graphviz DOT and exit without running it.
     #[arg(long)]
     pub dot: bool,
+    /// Load and check the tree (every error, located), print a one-line summary, and exit
+    /// without running it. Robot leaves are known without --object.
+    #[arg(long)]
+    pub check: bool,
+    /// Write the tree as BehaviorTree.CPP v4 XML (with a TreeNodesModel of the haul nodes it
+    /// uses) to FILE, or to stdout without FILE, and exit without running it. An existing FILE
+    /// is not overwritten unless --force.
+    #[arg(long, value_name = "FILE", num_args = 0..=1)]
+    pub to_xml: Option<Option<PathBuf>>,
     /// Print every node type with its ports and docs, and exit.
     #[arg(long)]
     pub list_nodes: bool,
@@ -118,6 +130,9 @@ pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
             args.max_time
         ));
     }
+    if let Some(out) = &args.to_xml {
+        return write_xml(&registry, tree_path, out.as_deref(), args.force);
+    }
     let mut tree = match Loader::new(&registry).load_file(tree_path) {
         Ok(t) => t,
         Err(e) => {
@@ -134,6 +149,14 @@ pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
     };
     if args.dot {
         print!("{}", tree.to_dot());
+        return ExitCode::SUCCESS;
+    }
+    if args.check {
+        println!(
+            "{}: ok ({} nodes once subtrees are expanded)",
+            tree_path.display(),
+            tree.node_count()
+        );
         return ExitCode::SUCCESS;
     }
     if let Some(dir) = &args.plot {
@@ -250,6 +273,45 @@ pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
         ExitCode::SUCCESS
     } else {
         ExitCode::from(1)
+    }
+}
+
+/// `--to-xml`: loads and checks the tree, then writes its XML to `out` (never over an existing
+/// file unless `force`) or to stdout.
+fn write_xml<C: 'static>(
+    registry: &Registry<C>,
+    tree: &Path,
+    out: Option<&Path>,
+    force: bool,
+) -> ExitCode {
+    let xml = match Loader::new(registry).file_to_xml(tree) {
+        Ok(x) => x,
+        Err(e) => {
+            eprintln!("{e}");
+            return ExitCode::from(2);
+        }
+    };
+    let Some(path) = out else {
+        print!("{xml}");
+        return ExitCode::SUCCESS;
+    };
+    let mut o = OpenOptions::new();
+    o.write(true);
+    if force {
+        o.create(true).truncate(true);
+    } else {
+        o.create_new(true);
+    }
+    match o.open(path).and_then(|mut f| f.write_all(xml.as_bytes())) {
+        Ok(()) => {
+            println!("wrote {}", path.display());
+            ExitCode::SUCCESS
+        }
+        Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => bad_input(format!(
+            "XML file `{}` exists; pass --force to overwrite it",
+            path.display()
+        )),
+        Err(e) => bad_input(format!("cannot write `{}`: {e}", path.display())),
     }
 }
 

@@ -19,8 +19,9 @@ fn main() -> ExitCode {
         }
     };
     // Robot trees run against the simulator, built from the checkout bt-run is started in;
-    // a tree of built-in nodes needs no simulator (and no --object).
-    if args.object.is_some() || args.list_nodes {
+    // a tree of built-in nodes needs no simulator (and no --object). --check and --to-xml
+    // only load, but know the robot leaves.
+    if args.object.is_some() || args.list_nodes || args.check || args.to_xml.is_some() {
         haul::cli::run_args(haul::sim_world::SimHook::new("."), &args)
     } else {
         haul::cli::run_args(haul::NoWorld, &args)
