@@ -135,6 +135,11 @@ pub(crate) fn parse(text: &str) -> Result<XElem, XmlError> {
                 message: format!("invalid XML: {e}"),
             }
         })?;
+        // Skipped whitespace comes before the event: it starts at the next `<`.
+        let at = text
+            .get(at..)
+            .and_then(|t| t.find('<'))
+            .map_or(at, |i| at + i);
         let (line, col) = lines.at(at);
         let err = |m: String| XmlError {
             line,

@@ -386,7 +386,16 @@ impl XmlReader<'_> {
         if e.children.is_empty() {
             return;
         }
-        let kids: Vec<YNode> = e.children.iter().filter_map(|c| self.node(c)).collect();
+        // A child already reported stands in as `always_failure`, so that the parent's
+        // children count is not reported as well.
+        let kids: Vec<YNode> = e
+            .children
+            .iter()
+            .map(|c| {
+                self.node(c)
+                    .unwrap_or_else(|| sc("always_failure", c.line, c.col))
+            })
+            .collect();
         out.push((sc("children", e.line, e.col), seq(kids, e.line, e.col)));
     }
 

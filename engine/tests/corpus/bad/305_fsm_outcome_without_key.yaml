@@ -1,0 +1,6 @@
+state_machine:
+  initial: a
+  states:
+    a:
+      child: always_success
+      on: {success: success, failure: failure, jammed: failure}

@@ -1,0 +1,5 @@
+state_machine:
+  initial: a
+  states:
+    a:
+      on: {success: success, failure: failure}

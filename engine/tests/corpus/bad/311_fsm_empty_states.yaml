@@ -1,0 +1,3 @@
+state_machine:
+  initial: a
+  states: {}

@@ -1,0 +1,6 @@
+<root BTCPP_format="4">
+  <BehaviorTree ID="Main">
+    <Sequence>
+      <AlwaysSuccess/>
+  </BehaviorTree>
+</root>

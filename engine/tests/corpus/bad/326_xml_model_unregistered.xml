@@ -1,0 +1,9 @@
+<root BTCPP_format="4">
+  <BehaviorTree ID="Main">
+    <AlwaysSuccess/>
+  </BehaviorTree>
+  <TreeNodesModel>
+    <Action ID="Probes"/>
+    <Condition/>
+  </TreeNodesModel>
+</root>
