@@ -46,7 +46,10 @@ Exit codes:
 #[command(name = "bt-run", version, about, after_help = AFTER_HELP)]
 pub struct Args {
     /// The tree file: YAML, or BehaviorTree.CPP v4 XML (`.xml`). Not needed with --list-nodes.
-    #[arg(value_name = "TREE.yaml|TREE.xml", required_unless_present = "list_nodes")]
+    #[arg(
+        value_name = "TREE.yaml|TREE.xml",
+        required_unless_present = "list_nodes"
+    )]
     pub tree: Option<PathBuf>,
     /// Object to carry: a catalog name (e.g. drawer) or a path; passed to the simulator.
     #[arg(long, value_name = "NAME|PATH")]

@@ -8,8 +8,13 @@ use haul_engine::Loader;
 use proptest::prelude::*;
 
 fn check(bytes: &[u8]) {
+    check_as(bytes, "fuzz.yaml");
+}
+
+/// Loads `bytes` labelled `name` (`.xml` selects the BehaviorTree.CPP reader).
+fn check_as(bytes: &[u8], name: &str) {
     let reg = common::registry();
-    match Loader::new(&reg).load_bytes(bytes, "fuzz.yaml") {
+    match Loader::new(&reg).load_bytes(bytes, name) {
         Ok(mut tree) => {
             let mut log = common::Log::new();
             for k in 0..5 {
@@ -104,6 +109,87 @@ fn token() -> impl Strategy<Value = &'static str> {
     ])
 }
 
+const VALID_XML: &str = r#"<root BTCPP_format="4" main_tree_to_execute="Main">
+  <BehaviorTree ID="Main" bb.n="1" bb.mode="lift">
+    <ReactiveSequence name="root">
+      <Check key="{n}" op="&gt;=" value="1"/>
+      <Switch2 variable="{mode}" case_1="lift" case_2="push">
+        <SubTree ID="Sub" x="{n}"/>
+        <StateMachine initial="a">
+          <State name="a" on_success="success" on_failure="failure"><AlwaysSuccess/></State>
+        </StateMachine>
+        <AlwaysFailure/>
+      </Switch2>
+    </ReactiveSequence>
+  </BehaviorTree>
+  <BehaviorTree ID="Sub">
+    <Parallel success_count="1">
+      <RetryUntilSuccessful num_attempts="2"><Scripted statuses="running;failure"/></RetryUntilSuccessful>
+      <Timeout msec="20"><Sleep msec="10"/></Timeout>
+      <Check key="{x}" value="1"/>
+      <Probe label="seed"/>
+    </Parallel>
+  </BehaviorTree>
+  <TreeNodesModel>
+    <Action ID="Probe"><input_port name="label" type="std::string"/></Action>
+  </TreeNodesModel>
+</root>
+"#;
+
+fn xml_token() -> impl Strategy<Value = &'static str> {
+    prop::sample::select(vec![
+        "<",
+        ">",
+        "/>",
+        "</",
+        "<root",
+        "</root>",
+        " BTCPP_format=\"4\"",
+        " BTCPP_format=\"3\"",
+        "<BehaviorTree",
+        "</BehaviorTree>",
+        " ID=\"Main\"",
+        " ID=\"Sub\"",
+        "<Sequence>",
+        "</Sequence>",
+        "<SubTree",
+        " _autoremap=\"true\"",
+        "<Switch3",
+        " case_1=\"a\"",
+        "<StateMachine",
+        "<State",
+        " name=\"a\"",
+        " on_success=\"a\"",
+        " initial=\"a\"",
+        " msec=\"{k}\"",
+        " msec=\"-5\"",
+        "<Sleep",
+        "<Timeout",
+        "<Probe",
+        " label=\"x\"",
+        "<TreeNodesModel>",
+        "<Action",
+        "<input_port",
+        "&amp;",
+        "&bogus;",
+        "<!--",
+        "-->",
+        "<![CDATA[",
+        "]]>",
+        "<?xml version=\"1.0\"?>",
+        "\"",
+        "'",
+        "=",
+        " ",
+        "\n",
+        "\u{0}",
+        "é",
+        " bb.k=\"1;2;3\"",
+        "{=}",
+        "<include path=\"nowhere.xml\"/>",
+    ])
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
 
@@ -124,6 +210,34 @@ proptest! {
         s.splice(at..end, insert.bytes());
         check(&s);
     }
+
+    #[test]
+    fn arbitrary_bytes_as_xml_never_panic(bytes in prop::collection::vec(any::<u8>(), 0..400)) {
+        check_as(&bytes, "fuzz.xml");
+    }
+
+    #[test]
+    fn arbitrary_xml_vocabulary_never_panics(tokens in prop::collection::vec(xml_token(), 0..60)) {
+        check_as(tokens.concat().as_bytes(), "fuzz.xml");
+    }
+
+    #[test]
+    fn mutated_valid_xml_never_panics(at in 0usize..VALID_XML.len(), cut in 0usize..12, insert in xml_token()) {
+        let mut s = VALID_XML.as_bytes().to_vec();
+        let end = (at + cut).min(s.len());
+        s.splice(at..end, insert.bytes());
+        check_as(&s, "fuzz.xml");
+    }
+}
+
+#[test]
+fn the_unmutated_xml_fuzz_seed_loads_and_runs() {
+    let reg = common::registry();
+    let mut t = Loader::new(&reg)
+        .load_str(VALID_XML, "seed.xml")
+        .expect("xml seed loads");
+    let mut log = common::Log::new();
+    assert_eq!(t.tick(0.0, &mut log), haul_engine::Status::Success);
 }
 
 #[test]
