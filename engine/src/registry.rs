@@ -211,6 +211,11 @@ impl<C: 'static> Registry<C> {
                 );
                 let _ = writeln!(
                     out,
+                    "    {:<12} {:<5} {:<22} {:<16} keys not remapped are the parent's (BehaviorTree.CPP _autoremap)",
+                    "autoremap", "in", "bool", "default false"
+                );
+                let _ = writeln!(
+                    out,
                     "state_machine  [one child per state]  Runs the `initial` state's child, then follows `on:` transitions by outcome until one ends the machine (docs/tree-authoring.md, State machines)."
                 );
                 for (f, ty, def, doc) in [

@@ -13,8 +13,10 @@ pub(crate) mod instantiate;
 pub(crate) mod literal;
 pub(crate) mod xml_dom;
 pub(crate) mod xml_in;
+mod xml_model;
 pub(crate) mod xml_names;
 pub(crate) mod xml_out;
+mod xml_values;
 pub(crate) mod yaml;
 
 use std::collections::{HashMap, VecDeque};

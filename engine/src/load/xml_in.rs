@@ -7,95 +7,20 @@ use std::rc::Rc;
 
 use super::diag::{Diags, Loc};
 use super::xml_dom::{XAttr, XElem};
-use super::xml_names::{self, Conv, XML_BUILTINS, by_xml, camel, type_matches};
-use super::yaml::{YKind, YNode};
+use super::xml_names::{self, Conv, XML_BUILTINS, by_xml, camel};
+use super::yaml::YNode;
 use crate::builtins;
 use crate::names::{closest, to_snake_case};
-use crate::ports::PortDir;
 use crate::registry::LeafSpec;
 use crate::value::PortType;
 
 /// Attributes BehaviorTree.CPP's editors write that carry no meaning for a run.
 const IGNORED: [&str; 2] = ["_uid", "_fullpath"];
 const ROOT_CHILDREN: [&str; 3] = ["include", "BehaviorTree", "TreeNodesModel"];
-const MODEL_KINDS: [&str; 5] = ["Action", "Condition", "Control", "Decorator", "SubTree"];
+pub(super) const MODEL_KINDS: [&str; 5] =
+    ["Action", "Condition", "Control", "Decorator", "SubTree"];
 
-fn sc(text: &str, line: u32, col: u32) -> YNode {
-    let plain = !matches!(text, "" | "~" | "null" | "Null" | "NULL");
-    YNode {
-        kind: YKind::Scalar {
-            text: text.to_string(),
-            plain,
-        },
-        line,
-        col,
-    }
-}
-
-fn at(a: &XAttr) -> YNode {
-    sc(&a.value, a.line, a.col)
-}
-
-fn map(entries: Vec<(YNode, YNode)>, line: u32, col: u32) -> YNode {
-    YNode {
-        kind: YKind::Map(entries),
-        line,
-        col,
-    }
-}
-
-fn seq(items: Vec<YNode>, line: u32, col: u32) -> YNode {
-    YNode {
-        kind: YKind::Seq(items),
-        line,
-        col,
-    }
-}
-
-fn is_ref(v: &str) -> bool {
-    v.starts_with('{') && v.ends_with('}')
-}
-
-/// `a;b;c` as a list of scalars (BehaviorTree.CPP's `convertFromString` convention).
-fn split(a: &XAttr) -> YNode {
-    let items = a
-        .value
-        .split(';')
-        .map(|s| sc(s.trim(), a.line, a.col))
-        .collect();
-    seq(items, a.line, a.col)
-}
-
-/// `x;y;z` or `x;y;z;roll;pitch;yaw` as a pose mapping.
-fn pose(a: &XAttr) -> YNode {
-    let parts: Vec<&str> = a.value.split(';').map(str::trim).collect();
-    if parts.len() != 3 && parts.len() != 6 {
-        return at(a);
-    }
-    let v = |s: &[&str]| {
-        seq(
-            s.iter().map(|x| sc(x, a.line, a.col)).collect(),
-            a.line,
-            a.col,
-        )
-    };
-    let mut m = vec![(sc("xyz", a.line, a.col), v(&parts[..3]))];
-    if parts.len() == 6 {
-        m.push((sc("rpy", a.line, a.col), v(&parts[3..])));
-    }
-    map(m, a.line, a.col)
-}
-
-/// A value whose type is inferred (initial values, subtree literals): lists by `;`.
-pub(crate) fn inferred(a: &XAttr) -> YNode {
-    if is_ref(&a.value) || !a.value.contains(';') {
-        return at(a);
-    }
-    if a.value.split(';').count() == 6 {
-        return pose(a);
-    }
-    split(a)
-}
+use super::xml_values::{at, inferred, is_ref, map, pose, sc, seq, split};
 
 pub(crate) struct XmlReader<'a> {
     pub(crate) diags: &'a mut Diags,
@@ -104,7 +29,7 @@ pub(crate) struct XmlReader<'a> {
 }
 
 impl XmlReader<'_> {
-    fn err(&mut self, line: u32, col: u32, m: impl Into<String>, hint: Option<String>) {
+    pub(super) fn err(&mut self, line: u32, col: u32, m: impl Into<String>, hint: Option<String>) {
         let l = Loc {
             file: self.file.clone(),
             line,
@@ -113,11 +38,11 @@ impl XmlReader<'_> {
         self.diags.err(&l, m, hint);
     }
 
-    fn leaf(&self, xml: &str) -> Option<&LeafSpec> {
+    pub(super) fn leaf(&self, xml: &str) -> Option<&LeafSpec> {
         self.leaves.iter().copied().find(|s| camel(s.name) == xml)
     }
 
-    fn known_names(&self) -> Vec<String> {
+    pub(super) fn known_names(&self) -> Vec<String> {
         let mut v: Vec<String> = XML_BUILTINS.iter().map(|b| b.xml.to_string()).collect();
         v.extend(
             ["SubTree", "StateMachine", "Switch2", "Switch3"]
@@ -219,6 +144,9 @@ impl XmlReader<'_> {
                     };
                     for a in &e.attrs {
                         if let Some(k) = a.name.strip_prefix("bb.") {
+                            if !top {
+                                self.err(a.line, a.col, format!("`{}`: initial blackboard values may be set only in the file given to the loader, not in an included file", a.name), None);
+                            }
                             blackboard.push((sc(k, a.line, a.col), inferred(a)));
                         } else if a.name != "ID" && !IGNORED.contains(&a.name.as_str()) {
                             self.err(
@@ -268,112 +196,6 @@ impl XmlReader<'_> {
         }
         out.push((sc("trees", l, c), map(trees, l, c)));
         Some(map(out, l, c))
-    }
-
-    /// Checks a `TreeNodesModel` against the registry and the built-ins.
-    fn model(&mut self, m: &XElem) {
-        for e in &m.children {
-            if !MODEL_KINDS.contains(&e.name.as_str()) {
-                self.err(
-                    e.line,
-                    e.col,
-                    format!("unknown element <{}> in <TreeNodesModel> (known: Action, Condition, Control, Decorator, SubTree)", e.name),
-                    None,
-                );
-                continue;
-            }
-            let Some(id) = e.attr("ID") else {
-                self.err(
-                    e.line,
-                    e.col,
-                    format!("<{}> in <TreeNodesModel> needs an ID", e.name),
-                    None,
-                );
-                continue;
-            };
-            if e.name == "SubTree" || by_xml(&id.value).is_some() || is_haul_control(&id.value) {
-                continue;
-            }
-            let Some(spec) = self.leaf(&id.value) else {
-                let names = self.known_names();
-                let hint = closest(&id.value, names.iter().map(String::as_str))
-                    .map(|c| format!("did you mean `{c}`?"));
-                self.err(
-                    id.line,
-                    id.col,
-                    format!(
-                        "<TreeNodesModel> declares `{}`, which is not a registered node",
-                        id.value
-                    ),
-                    hint.or(Some(
-                        "`bt-run --list-nodes` lists the registered leaves (CamelCase in XML)"
-                            .into(),
-                    )),
-                );
-                continue;
-            };
-            let spec = spec.clone();
-            for p in &e.children {
-                let dir = match p.name.as_str() {
-                    "input_port" => PortDir::In,
-                    "output_port" => PortDir::Out,
-                    "inout_port" => PortDir::InOut,
-                    "MetadataFields" => continue,
-                    other => {
-                        self.err(p.line, p.col, format!("unknown element <{other}> in a node model (known: input_port, output_port, inout_port)"), None);
-                        continue;
-                    }
-                };
-                let Some(name) = p.attr("name") else {
-                    self.err(p.line, p.col, format!("<{}> needs a name", p.name), None);
-                    continue;
-                };
-                let Some(ps) = spec.ports.iter().find(|s| s.name == name.value) else {
-                    let hint = closest(&name.value, spec.ports.iter().map(|s| s.name))
-                        .map(|c| format!("did you mean `{c}`?"));
-                    self.err(
-                        name.line,
-                        name.col,
-                        format!(
-                            "the model of `{}` declares port `{}`, which `{}` does not have",
-                            id.value, name.value, spec.name
-                        ),
-                        hint,
-                    );
-                    continue;
-                };
-                if ps.dir != dir {
-                    self.err(
-                        p.line,
-                        p.col,
-                        format!(
-                            "port `{}` of `{}` is declared {} in the model but is an {} port",
-                            ps.name,
-                            id.value,
-                            p.name,
-                            ps.dir.name()
-                        ),
-                        None,
-                    );
-                }
-                if let Some(t) = p.attr("type")
-                    && !type_matches(&t.value, ps.ty)
-                {
-                    self.err(
-                        t.line,
-                        t.col,
-                        format!(
-                            "port `{}` of `{}` has type `{}` in the model but is {}",
-                            ps.name,
-                            id.value,
-                            t.value,
-                            ps.ty.name()
-                        ),
-                        xml_names::type_name(ps.ty).map(|n| format!("write type=\"{n}\"")),
-                    );
-                }
-            }
-        }
     }
 
     fn name_entry(&mut self, e: &XElem, out: &mut Vec<(YNode, YNode)>) {
@@ -727,7 +549,7 @@ impl XmlReader<'_> {
 }
 
 /// True for haul's own controls that a `TreeNodesModel` may declare.
-fn is_haul_control(id: &str) -> bool {
+pub(super) fn is_haul_control(id: &str) -> bool {
     matches!(id, "StateMachine" | "State")
         || id
             .strip_prefix("Switch")
