@@ -178,3 +178,38 @@ fn the_hello_xml_example_runs_like_hello_yaml() {
         b.blackboard().get_by_name("strategy")
     );
 }
+
+#[test]
+fn xml_includes_yaml_and_errors_in_the_included_file_keep_their_location() {
+    let dir = std::env::temp_dir().join(format!("haul-xml-inc-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("lib.yaml"),
+        "trees:\n  Lib:\n    sequence: [{probe: {label: lib}}, {set: {key: \"{@done}\", value: true}}]\n",
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("main.xml"),
+        "<root BTCPP_format=\"4\" main_tree_to_execute=\"Main\">\n  <include path=\"lib.yaml\"/>\n  <BehaviorTree ID=\"Main\">\n    <SubTree ID=\"Lib\"/>\n  </BehaviorTree>\n</root>\n",
+    )
+    .unwrap();
+    let reg = registry();
+    let mut t = Loader::new(&reg)
+        .load_file(&dir.join("main.xml"))
+        .expect("xml with a yaml include loads");
+    assert_eq!(run_to_end(&mut t).0, Status::Success);
+    std::fs::write(
+        dir.join("lib.yaml"),
+        "trees:\n  Lib:\n    wiat: {seconds: 1}\n",
+    )
+    .unwrap();
+    let e = Loader::new(&reg)
+        .load_file(&dir.join("main.xml"))
+        .expect_err("broken include");
+    assert!(
+        e.to_string()
+            .contains("lib.yaml:3:5: error: unknown node type `wiat`"),
+        "{e}"
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
