@@ -156,7 +156,7 @@ fn every_corpus_tree_exits_2_with_a_located_error_and_no_panic() {
         assert_eq!(o.status.code(), Some(2), "{}: {err}", p.display());
         assert!(!err.contains("panicked"), "{}: {err}", p.display());
         assert!(
-            err.contains(".yaml:") && err.contains(": error: "),
+            (err.contains(".yaml:") || err.contains(".xml:")) && err.contains(": error: "),
             "{}: unlocated: {err}",
             p.display()
         );
