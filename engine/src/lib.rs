@@ -1,6 +1,7 @@
 //! haul-engine: a generic behaviour-tree engine with BehaviorTree.CPP v4 semantics.
 //!
-//! It knows nothing of robots: trees are YAML data (`docs/tree-authoring.md`), leaves declare
+//! It knows nothing of robots: trees are YAML data (`docs/tree-authoring.md`; BehaviorTree.CPP v4
+//! XML is read and written too, and `state_machine` adds SMACH-style state machines), leaves declare
 //! typed ports and are registered in a [`Registry`], and time is the simulation time the runner
 //! passes to [`Tree::tick`]. There is no wall clock and there are no threads, so a run is
 //! deterministic. Every status change and blackboard write can be traced
