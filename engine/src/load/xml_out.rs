@@ -124,7 +124,17 @@ impl<C: 'static> Writer<'_, C> {
                 self.close(depth, &tag, &d.children);
             }
             What::Builtin(b) => {
-                let Some(x) = by_haul(b.name) else { return };
+                let Some(x) = by_haul(b.name) else {
+                    // A built-in without a table entry: CamelCase, ports by their own names
+                    // (the reader maps it back the same way).
+                    let tag = camel(b.name);
+                    self.open(depth, &tag, Some(d));
+                    for (s, p) in (b.ports)().iter().zip(&d.ports) {
+                        attr(&mut self.out, s.name, &port_text(&p.val));
+                    }
+                    self.close(depth, &tag, &d.children);
+                    return;
+                };
                 if x.haul_model.is_some() {
                     self.haul_nodes.insert(x.xml);
                 }
