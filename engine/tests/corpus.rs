@@ -1,4 +1,5 @@
-//! The malformed-tree corpus: every file in `corpus/bad/` must fail to load with located
+//! The malformed-tree corpus: every file in `corpus/bad/` (YAML, and BehaviorTree.CPP XML for
+//! the `.xml` files) must fail to load with located
 //! errors (file:line:column on every diagnostic), never panic, and give the message stored in
 //! its snapshot (`snapshots/corpus__<file>.snap`, each read and checked by hand).
 
