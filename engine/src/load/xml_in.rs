@@ -265,9 +265,11 @@ impl XmlReader<'_> {
                 }
                 match b.attrs.iter().find(|(x, _, _)| *x == a.name) {
                     Some((_, port, conv)) => {
-                        if let Some(v) = self.convert(a, *conv, name) {
-                            body.push((sc(port, a.line, a.col), v));
-                        }
+                        // A value already reported stands in as 1 (no second "needs port").
+                        let v = self
+                            .convert(a, *conv, name)
+                            .unwrap_or_else(|| sc("1", a.line, a.col));
+                        body.push((sc(port, a.line, a.col), v));
                     }
                     None if a.name.starts_with('_') => {
                         body.push((sc(&a.name, a.line, a.col), at(a)))
