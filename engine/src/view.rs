@@ -84,6 +84,8 @@ impl<C> Tree<C> {
         for (i, m) in self.meta.iter().enumerate() {
             let shape = match self.nodes[i].kind {
                 Kind::SubTree => "folder",
+                Kind::StateMachine { .. } => "component",
+                Kind::State => "box, style=rounded",
                 _ if self.nodes[i].count > 1 => "box",
                 _ if self.nodes[i].count == 1 => "hexagon",
                 _ => "ellipse",
@@ -100,7 +102,93 @@ impl<C> Tree<C> {
                 let _ = writeln!(out, "  n{i} -> n{};", self.child_ids[n.first as usize + k]);
             }
         }
+        self.dot_transitions(&mut out);
         out.push_str("}\n");
+        out
+    }
+
+    /// State-machine transitions as dashed edges between state nodes, labelled by outcome;
+    /// `success` / `failure` endings go to one terminal node per machine and outcome.
+    fn dot_transitions(&self, out: &mut String) {
+        use crate::exec::Next;
+        for (i, n) in self.nodes.iter().enumerate() {
+            let Kind::StateMachine { rows, .. } = &n.kind else {
+                continue;
+            };
+            for end in ["success", "failure"] {
+                let _ = writeln!(
+                    out,
+                    "  n{i}_{end} [label=\"{end}\", shape=doublecircle, fontsize=10];"
+                );
+            }
+            for (k, row) in rows.iter().enumerate() {
+                let from = self.child(i, k);
+                let mut edges: Vec<(&str, Next)> =
+                    vec![("success", row.on_success), ("failure", row.on_failure)];
+                edges.extend(row.named.iter().map(|(o, t)| (&**o, *t)));
+                for (label, t) in edges {
+                    let to = match t {
+                        Next::State(j) => format!("n{}", self.child(i, j as usize)),
+                        Next::Success => format!("n{i}_success"),
+                        Next::Failure => format!("n{i}_failure"),
+                    };
+                    let label = label.replace('"', "\\\"");
+                    let _ = writeln!(
+                        out,
+                        "  n{from} -> {to} [style=dashed, label=\"{label}\", constraint=false];"
+                    );
+                }
+            }
+        }
+    }
+
+    /// A canonical dump of the tree's structure and parameters (not its source locations):
+    /// each node's path, type, name and load-time parameters, each leaf's port bindings, and
+    /// every blackboard slot with its type and initial value. Two loads of the same tree, from
+    /// YAML or from XML, give the same dump.
+    pub fn structure(&self) -> String {
+        let mut out = String::new();
+        for (i, m) in self.meta.iter().enumerate() {
+            let n = &self.nodes[i];
+            let _ = write!(
+                out,
+                "{} {} {:?} children={}",
+                m.path, m.type_name, m.name, n.count
+            );
+            match &n.kind {
+                Kind::Leaf { index, .. } => {
+                    let _ = write!(out, " ports={:?}", self.leaf_bindings[*index as usize]);
+                }
+                k => {
+                    let _ = write!(out, " {k:?}");
+                }
+            }
+            if let Kind::Script { prog }
+            | Kind::ScriptCondition { prog }
+            | Kind::Precondition { prog, .. } = &n.kind
+            {
+                let _ = write!(out, " script={:?}", self.scripts[*prog as usize].src);
+            }
+            if n.conds != crate::tree::NO_CONDS {
+                let c = &self.conds[n.conds as usize].0;
+                for (name, prog) in crate::load::scripts::ATTRIBUTES.iter().zip(c) {
+                    if *prog != crate::tree::NO_CONDS {
+                        let _ = write!(out, " {name}={:?}", self.scripts[*prog as usize].src);
+                    }
+                }
+            }
+            out.push('\n');
+        }
+        for i in 0..self.bb.len() {
+            let s = crate::blackboard::SlotId(i as u32);
+            let _ = writeln!(
+                out,
+                "slot {} {} {:?}",
+                self.bb.name(s),
+                self.bb.slot_type(s).name(),
+                self.bb.get(s)
+            );
+        }
         out
     }
 

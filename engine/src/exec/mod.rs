@@ -13,9 +13,11 @@ mod leaves;
 mod loops;
 mod more_controls;
 mod scripts;
+mod state_machine;
 mod updated;
 
 pub(crate) use loops::queue_of;
+pub(crate) use state_machine::{Next, StateRow};
 
 use crate::status::Status;
 use crate::tree::{Kind, Tree};
@@ -58,6 +60,13 @@ impl<C> Tree<C> {
                 }
                 s
             }
+            // The machine resets a finished state and its child (`tick_state_machine`), after
+            // reading the outcome key.
+            Kind::State => {
+                let c = self.child(id, 0);
+                self.tick_node(c, user)
+            }
+            Kind::StateMachine { .. } => self.tick_state_machine(id, user),
             Kind::AlwaysSuccess => Status::Success,
             Kind::AlwaysFailure => Status::Failure,
             Kind::Scripted { .. } => self.tick_scripted(id),
@@ -88,9 +97,10 @@ impl<C> Tree<C> {
             | Kind::Fallback
             | Kind::AsyncFallback
             | Kind::IfThenElse => node.cursor = 0,
-            Kind::ReactiveSequence | Kind::ReactiveFallback | Kind::Switch { .. } => {
-                node.cursor = -1
-            }
+            Kind::ReactiveSequence
+            | Kind::ReactiveFallback
+            | Kind::Switch { .. }
+            | Kind::StateMachine { .. } => node.cursor = -1,
             Kind::Parallel { .. }
             | Kind::ParallelAll { .. }
             | Kind::Retry { .. }

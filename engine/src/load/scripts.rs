@@ -90,6 +90,7 @@ pub(crate) fn parse_scalar(
     // map offsets to columns.
     let first_col = match quote {
         _ if !one_line => None,
+        super::yaml::XML_QUOTE => None,
         0 => Some(v.col),
         b'"' if text.contains('\\') => None,
         _ => Some(v.col + 1),

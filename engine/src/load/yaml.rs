@@ -13,11 +13,17 @@ pub(crate) const MAX_DEPTH: usize = 200;
 /// Most YAML nodes accepted in one file, aliases expanded.
 pub(crate) const MAX_NODES: usize = 200_000;
 
+/// `quote` of a scalar read from an XML attribute: its position is the attribute's name and
+/// entities may have been replaced, so script offsets do not map to columns (errors point at
+/// the attribute).
+pub(crate) const XML_QUOTE: u8 = b'<';
+
 /// What a YAML node is.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) enum YKind {
     /// A scalar; `plain` is false for quoted and block scalars (which are always strings).
-    /// `quote` is `'` or `"` for a quoted scalar, else 0 (scripts map offsets to columns).
+    /// `quote` is `'` or `"` for a quoted scalar, [`XML_QUOTE`] for an XML attribute value,
+    /// else 0 (scripts map offsets to columns).
     Scalar {
         text: String,
         plain: bool,
