@@ -51,6 +51,8 @@ fn map(
         chart
             .configure_mesh()
             .x_desc("mass, kg (log)")
+            .x_labels(12)
+            .x_label_formatter(&|x| format!("{x:.0}"))
             .y_desc(y_desc)
             .label_style((FONT_FAMILY, 15))
             .draw()

@@ -9,9 +9,9 @@
 //!   **pivot** if the tilt force is the smaller, **push** if the slide force is, and **still**
 //!   (a clean failure: "still everywhere") if the smaller exceeds both hands' push cap.
 //!
-//! An object is *in the margin band* when a ratio that decides it lies within 10 % of 1:
-//! `m g / 2 f_z,th`, the tilt/slide force ratio (for objects not lifted), or the first-motion
-//! force over the push cap.
+//! An object is *in the margin band* when a ratio that decides it lies within 10 % of 1
+//! (`max(r, 1/r) < 1.1`): `m g / 2 f_z,th`, the tilt/slide force ratio (for objects not
+//! lifted), or the first-motion force over the push cap.
 
 /// Gravity of the simulated world, m/s² (`haul-sim`'s; the statics are the world's truth).
 pub const G_M_S2: f64 = 9.81;
@@ -42,8 +42,10 @@ pub struct Expected {
     pub push_cap_ratio: f64,
 }
 
+/// Within the band: the value and its threshold less than 10 % apart, measured from the
+/// smaller (`max(r, 1/r) < 1.1`), so the band is the same on both sides of a threshold.
 fn near_one(r: f64) -> bool {
-    (r - 1.0).abs() < MARGIN
+    r.max(1.0 / r) < 1.0 + MARGIN
 }
 
 /// The statics of a box of `mass_kg` on a floor of friction `friction`, `depth_m` deep with its
