@@ -35,9 +35,23 @@ fn rows(dir: &Path) -> Vec<String> {
 #[test]
 fn a_short_sweep_writes_rows_maps_and_a_summary_and_its_shards_concatenate() {
     let whole = out_dir("whole");
-    let o = sweep(&["--count", "4", "--seed", "3", "--jobs", "2", "--out", whole.to_str().unwrap()]);
+    let o = sweep(&[
+        "--count",
+        "4",
+        "--seed",
+        "3",
+        "--jobs",
+        "2",
+        "--out",
+        whole.to_str().unwrap(),
+    ]);
     let stdout = String::from_utf8_lossy(&o.stdout);
-    assert_eq!(o.status.code(), Some(0), "{stdout}\n{}", String::from_utf8_lossy(&o.stderr));
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{stdout}\n{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
     let all = rows(&whole);
     assert_eq!(all.len(), 5, "header and 4 rows: {all:?}");
     assert!(all[0].starts_with("index,mass_kg,friction,"), "{}", all[0]);
@@ -46,7 +60,10 @@ fn a_short_sweep_writes_rows_maps_and_a_summary_and_its_shards_concatenate() {
     for r in &all[1..] {
         let f: Vec<&str> = r.split(',').collect();
         assert_eq!(f.len(), header.len(), "{r}");
-        assert!(["lift", "push", "pivot", "still"].contains(&f[col("expected")]), "{r}");
+        assert!(
+            ["lift", "push", "pivot", "still"].contains(&f[col("expected")]),
+            "{r}"
+        );
         assert!(["true", "false"].contains(&f[col("agree")]), "{r}");
         assert_eq!(f[col("fell")], "false", "no fall: {r}");
         assert!(!f[col("status")].starts_with("error"), "{r}");
@@ -56,7 +73,9 @@ fn a_short_sweep_writes_rows_maps_and_a_summary_and_its_shards_concatenate() {
         assert!(bytes.starts_with(b"\x89PNG"), "{m} is a PNG");
     }
     assert!(
-        stdout.lines().any(|l| l.starts_with("agreement ") && l.ends_with(" outside the margin band")),
+        stdout
+            .lines()
+            .any(|l| l.starts_with("agreement ") && l.ends_with(" outside the margin band")),
         "{stdout}"
     );
     // Every object file is there to re-run with bt-run.
@@ -65,8 +84,24 @@ fn a_short_sweep_writes_rows_maps_and_a_summary_and_its_shards_concatenate() {
     let a = out_dir("shard1");
     let b = out_dir("shard2");
     for (k, d) in [("1/2", &a), ("2/2", &b)] {
-        let o = sweep(&["--count", "4", "--seed", "3", "--jobs", "2", "--shard", k, "--out", d.to_str().unwrap()]);
-        assert_eq!(o.status.code(), Some(0), "{}", String::from_utf8_lossy(&o.stderr));
+        let o = sweep(&[
+            "--count",
+            "4",
+            "--seed",
+            "3",
+            "--jobs",
+            "2",
+            "--shard",
+            k,
+            "--out",
+            d.to_str().unwrap(),
+        ]);
+        assert_eq!(
+            o.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
     }
     let joined: Vec<String> = rows(&a).into_iter().chain(rows(&b)).collect();
     assert_eq!(joined, all);

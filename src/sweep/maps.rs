@@ -26,18 +26,30 @@ fn colour(decided: Option<&str>) -> RGBColor {
     }
 }
 
-/// Draws one map: `x` mass (kg, log scale), `y` from `y_of`, with the lift boundary and, if
-/// given, the slide-cap curve `y = 2 cap / (m g)`.
+/// One map's axes: `y` from `y_of` over `y_range`, and whether the slide-cap curve
+/// `y = 2 cap / (m g)` is drawn (for a friction axis).
+struct MapSpec<'a> {
+    title: &'a str,
+    y_desc: &'a str,
+    y_range: (f64, f64),
+    y_of: fn(&Row) -> f64,
+    slide_cap_curve: bool,
+}
+
+/// Draws one map: `x` mass (kg, log scale), `y` as `spec` says, with the lift boundary.
 fn map(
     path: &Path,
     rows: &[Row],
-    title: &str,
-    y_desc: &str,
-    y_range: (f64, f64),
-    y_of: fn(&Row) -> f64,
+    spec: &MapSpec<'_>,
     limits: &Limits,
-    slide_cap_curve: bool,
 ) -> Result<PathBuf, PlotError> {
+    let MapSpec {
+        title,
+        y_desc,
+        y_range,
+        y_of,
+        slide_cap_curve,
+    } = *spec;
     ensure_font()?;
     render_png(path, (1000, 760), |root| {
         let e = |e: DrawingAreaErrorKind<_>| e.to_string();
@@ -136,22 +148,26 @@ pub fn write_maps(dir: &Path, rows: &[Row], limits: &Limits) -> Result<Vec<PathB
     let a = map(
         &dir.join(MAP_FILES[0]),
         rows,
-        "Decided strategy over mass and floor friction (statics: eqs. (13), (14), (21))",
-        "floor friction mu",
-        (0.0, 0.95),
-        |r| r.object.friction,
+        &MapSpec {
+            title: "Decided strategy over mass and floor friction (statics: eqs. (13), (14), (21))",
+            y_desc: "floor friction mu",
+            y_range: (0.0, 0.95),
+            y_of: |r| r.object.friction,
+            slide_cap_curve: true,
+        },
         limits,
-        true,
     )?;
     let b = map(
         &dir.join(MAP_FILES[1]),
         rows,
-        "Decided strategy over mass and centre-of-mass offset",
-        "CoM offset ahead of the box centre / depth",
-        (-0.22, 0.22),
-        |r| r.object.com_offset_m[0] / r.object.depth_m,
+        &MapSpec {
+            title: "Decided strategy over mass and centre-of-mass offset",
+            y_desc: "CoM offset ahead of the box centre / depth",
+            y_range: (-0.22, 0.22),
+            y_of: |r| r.object.com_offset_m[0] / r.object.depth_m,
+            slide_cap_curve: false,
+        },
         limits,
-        false,
     )?;
     Ok(vec![a, b])
 }
