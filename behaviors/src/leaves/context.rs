@@ -14,6 +14,7 @@ use nalgebra::{Isometry3, Vector3};
 use crate::control::controller::{ControlError, Controller};
 use crate::control::impedance::{AxisImpedance, ImpedanceParams};
 use crate::control::tilt_slide_threshold::{TiltSlideParams, TiltSlideThresholds};
+use crate::leaves::force_mean::HandForceMean;
 use crate::leaves::geometry::reaching_convention;
 use crate::leaves::record::MissionRecord;
 use crate::object_model::ObjectModel;
@@ -153,6 +154,8 @@ pub struct MissionContext {
     pub config: MissionConfig,
     /// SPO signals, verdicts and notes, for plots, latency and the run summary.
     pub record: MissionRecord,
+    /// The hands' measured forces over the last tick (see [`HandForceMean`]).
+    pub hand_force_mean: HandForceMean,
 }
 
 /// Why a robot-derived threshold could not be computed.
@@ -191,6 +194,7 @@ impl MissionContext {
             strategies,
             config,
             record: MissionRecord::default(),
+            hand_force_mean: HandForceMean::default(),
         })
     }
 
@@ -198,6 +202,8 @@ impl MissionContext {
     /// returns the command for the robot. The runner calls it between ticks.
     pub fn control_period(&mut self, frame: &SensorFrame) -> Result<JointCommand, ControlError> {
         let cmd = self.controller.update(frame)?;
+        let w = &self.controller.state().hand_wrench;
+        self.hand_force_mean.push([w[0].force, w[1].force]);
         self.record
             .sample(self.controller.state(), &self.config.hand_convention);
         Ok(cmd)

@@ -165,8 +165,10 @@ impl LeavingFloorSpo {
             );
         let det = LeavingFloorDetector::new(&m.strategies, m.config.leaving_floor, f_th)
             .map_err(|e| e.to_string())?;
-        let w = m.controller.state().hand_wrench;
-        let tare_n = [w[0].force.z, w[1].force.z];
+        // Forces are the mean over the last tick (`leaves::force_mean`): a single wrist reading
+        // carries the sensor's whole noise.
+        let w = m.hand_force_mean.mean();
+        let tare_n = [w[0].z, w[1].z];
         let (pitch0_rad, z0_m, _) = hands_pitch_and_z(m);
         let torque0_nm = mean_torque_nm(m);
         // No jump when impedance restarts from a zero offset (see tilt_slide_spo).
@@ -221,10 +223,8 @@ impl LeavingFloorSpo {
         let st = m.controller.state();
         let tare = run.tare_n;
         let cmd = [-st.target_wrench[0].force.z, -st.target_wrench[1].force.z];
-        let meas = [
-            tare[0] - st.hand_wrench[0].force.z,
-            tare[1] - st.hand_wrench[1].force.z,
-        ];
+        let f = m.hand_force_mean.mean();
+        let meas = [tare[0] - f[0].z, tare[1] - f[1].z];
         let Some(v) = run
             .det
             .update(now, cmd, meas)

@@ -17,6 +17,7 @@
 pub mod choice;
 pub mod context;
 pub mod execute_strategy;
+pub mod force_mean;
 pub mod geometry;
 pub mod grasp_approach;
 pub mod hands;
