@@ -12,6 +12,7 @@ mod common;
 use haul_sim::RobotModel;
 use nalgebra::{DMatrix, DVector, Isometry3, Matrix3, Quaternion, UnitQuaternion, Vector3};
 use rapier3d_f64::math::{Pose, Rotation, Vector};
+use rapier3d_f64::dynamics::MassMatrixFactorizationKind;
 use rapier3d_f64::prelude::*;
 
 /// Relative tolerance of the issue (14): 1e-9.
@@ -136,15 +137,15 @@ fn rel_err_vec(a: &DVector<f64>, b: &DVector<f64>) -> f64 {
     (a - b).norm() / b.norm().max(f64::MIN_POSITIVE)
 }
 
-/// Worst relative errors (mass matrix, semi-implicit mass matrix, accelerations) over `configs`
+/// Worst relative errors (mass matrix, semi-implicit mass matrix, accelerations, `M⁻¹·b`) over `configs`
 /// random states of every multibody, the velocities scaled by `vel_scale` rad/s (m/s).
-fn compare(split: bool, configs: usize, vel_scale: f64, seed: u64) -> [f64; 3] {
+fn compare(split: bool, configs: usize, vel_scale: f64, seed: u64) -> [f64; 4] {
     let model = RobotModel::from_urdf_file(&common::root().join("robots/hrp2/hrp2.urdf"))
         .expect("URDF");
     let (mut bodies, mut multibodies, roots) = build(&model, split);
     let mut rng = Lcg(seed);
     let dt = 1.0e-3;
-    let mut worst = [0.0f64; 3];
+    let mut worst = [0.0f64; 4];
     for _ in 0..configs {
         for root in &roots {
             let id = multibodies.rigid_body_link(*root).copied().expect("root");
@@ -189,8 +190,27 @@ fn compare(split: bool, configs: usize, vel_scale: f64, seed: u64) -> [f64; 3] {
             }
 
             let guard = dt * mb.generalized_velocity().amax() >= 1.0e-3;
-            let new = mb.dev_dynamics_snapshot(dt, &mut bodies, false);
             let reference = mb.dev_dynamics_snapshot(dt, &mut bodies, true);
+            let new = mb.dev_dynamics_snapshot(dt, &mut bodies, false);
+            // The constraint solver's `M⁻¹·b` (tree-sparse Cholesky now, LU before), for unit and
+            // dense right-hand sides.
+            assert_eq!(
+                mb.inv_augmented_mass().kind(),
+                MassMatrixFactorizationKind::TreeCholesky
+            );
+            let ref_lu = reference.augmented_mass.clone().lu();
+            let mut solve_err: f64 = 0.0;
+            for k in 0..n {
+                let mut b = DVector::zeros(n);
+                b[k] = 1.0;
+                if k % 3 == 2 {
+                    b = DVector::from_fn(n, |_, _| rng.next());
+                }
+                let expected = ref_lu.solve(&b).expect("invertible");
+                let mut x = b.clone();
+                mb.inv_augmented_mass().solve_mut(&mut x);
+                solve_err = solve_err.max(rel_err_vec(&x, &expected));
+            }
             let m_err = rel_err_mat(&new.augmented_mass, &reference.augmented_mass);
             let acc_m_err = rel_err_mat(&new.acc_augmented_mass, &reference.acc_augmented_mass);
             // Same pipeline, original matrices: covers the energy guard's re-solve too.
@@ -207,7 +227,7 @@ fn compare(split: bool, configs: usize, vel_scale: f64, seed: u64) -> [f64; 3] {
                     .expect("invertible");
                 a_err = a_err.max(rel_err_vec(&new.accelerations, &acc_ref));
             }
-            for e in [m_err, acc_m_err, a_err] {
+            for e in [m_err, acc_m_err, a_err, solve_err] {
                 assert!(e.is_finite(), "non-finite error");
             }
             assert!(reference.augmented_mass.norm() > 1.0e-3 && reference.accelerations.norm() > 1.0e-3);
@@ -216,11 +236,12 @@ fn compare(split: bool, configs: usize, vel_scale: f64, seed: u64) -> [f64; 3] {
             worst[0] = worst[0].max(m_err);
             worst[1] = worst[1].max(acc_m_err);
             worst[2] = worst[2].max(a_err);
+            worst[3] = worst[3].max(solve_err);
         }
     }
     println!(
-        "split={split} vel_scale={vel_scale}: max relative errors M {:.2e}, M_acc {:.2e}, accelerations {:.2e}",
-        worst[0], worst[1], worst[2]
+        "split={split} vel_scale={vel_scale}: max relative errors M {:.2e}, M_acc {:.2e}, accelerations {:.2e}, M^-1 b {:.2e}",
+        worst[0], worst[1], worst[2], worst[3]
     );
     worst
 }
