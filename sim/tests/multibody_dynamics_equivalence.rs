@@ -146,6 +146,7 @@ fn compare(split: bool, configs: usize, vel_scale: f64, seed: u64) -> [f64; 4] {
     let mut rng = Lcg(seed);
     let dt = 1.0e-3;
     let mut worst = [0.0f64; 4];
+    let mut worst_jacobian: f64 = 0.0;
     for _ in 0..configs {
         for root in &roots {
             let id = multibodies.rigid_body_link(*root).copied().expect("root");
@@ -211,6 +212,12 @@ fn compare(split: bool, configs: usize, vel_scale: f64, seed: u64) -> [f64; 4] {
                 mb.inv_augmented_mass().solve_mut(&mut x);
                 solve_err = solve_err.max(rel_err_vec(&x, &expected));
             }
+            let mut j_err: f64 = 0.0;
+            for (jn, jr) in new.body_jacobians.iter().zip(&reference.body_jacobians) {
+                j_err = j_err.max((jn - jr).norm() / jr.norm().max(1.0e-12));
+            }
+            assert!(j_err < REL_TOL, "body jacobians differ: {j_err:e}");
+            worst_jacobian = worst_jacobian.max(j_err);
             let m_err = rel_err_mat(&new.augmented_mass, &reference.augmented_mass);
             let acc_m_err = rel_err_mat(&new.acc_augmented_mass, &reference.acc_augmented_mass);
             // Same pipeline, original matrices: covers the energy guard's re-solve too.
@@ -240,8 +247,8 @@ fn compare(split: bool, configs: usize, vel_scale: f64, seed: u64) -> [f64; 4] {
         }
     }
     println!(
-        "split={split} vel_scale={vel_scale}: max relative errors M {:.2e}, M_acc {:.2e}, accelerations {:.2e}, M^-1 b {:.2e}",
-        worst[0], worst[1], worst[2], worst[3]
+        "split={split} vel_scale={vel_scale}: max relative errors body jacobians {:.2e}, M {:.2e}, M_acc {:.2e}, accelerations {:.2e}, M^-1 b {:.2e}",
+        worst_jacobian, worst[0], worst[1], worst[2], worst[3]
     );
     worst
 }
