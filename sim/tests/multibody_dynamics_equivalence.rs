@@ -11,8 +11,8 @@ mod common;
 
 use haul_sim::RobotModel;
 use nalgebra::{DMatrix, DVector, Isometry3, Matrix3, Quaternion, UnitQuaternion, Vector3};
-use rapier3d_f64::math::{Pose, Rotation, Vector};
 use rapier3d_f64::dynamics::MassMatrixFactorizationKind;
+use rapier3d_f64::math::{Pose, Rotation, Vector};
 use rapier3d_f64::prelude::*;
 
 /// Relative tolerance of the issue (14): 1e-9.
@@ -140,8 +140,8 @@ fn rel_err_vec(a: &DVector<f64>, b: &DVector<f64>) -> f64 {
 /// Worst relative errors (mass matrix, semi-implicit mass matrix, accelerations, `M⁻¹·b`) over `configs`
 /// random states of every multibody, the velocities scaled by `vel_scale` rad/s (m/s).
 fn compare(split: bool, configs: usize, vel_scale: f64, seed: u64) -> [f64; 4] {
-    let model = RobotModel::from_urdf_file(&common::root().join("robots/hrp2/hrp2.urdf"))
-        .expect("URDF");
+    let model =
+        RobotModel::from_urdf_file(&common::root().join("robots/hrp2/hrp2.urdf")).expect("URDF");
     let (mut bodies, mut multibodies, roots) = build(&model, split);
     let mut rng = Lcg(seed);
     let dt = 1.0e-3;
@@ -184,7 +184,11 @@ fn compare(split: bool, configs: usize, vel_scale: f64, seed: u64) -> [f64; 4] {
                 *v = vel_scale * rng.next() * if i < 6 { 0.3 } else { 1.0 };
             }
             for (i, a) in mb.armature_mut().iter_mut().enumerate() {
-                *a = if i < 6 { 0.0 } else { 0.05 * (1.0 + rng.next()) };
+                *a = if i < 6 {
+                    0.0
+                } else {
+                    0.05 * (1.0 + rng.next())
+                };
             }
             for (i, d) in mb.damping_mut().iter_mut().enumerate() {
                 *d = if i < 6 { 0.0 } else { 0.2 * (1.0 + rng.next()) };
@@ -237,7 +241,9 @@ fn compare(split: bool, configs: usize, vel_scale: f64, seed: u64) -> [f64; 4] {
             for e in [m_err, acc_m_err, a_err, solve_err] {
                 assert!(e.is_finite(), "non-finite error");
             }
-            assert!(reference.augmented_mass.norm() > 1.0e-3 && reference.accelerations.norm() > 1.0e-3);
+            assert!(
+                reference.augmented_mass.norm() > 1.0e-3 && reference.accelerations.norm() > 1.0e-3
+            );
             // The new mass matrix is exactly symmetric.
             assert_eq!(new.augmented_mass, new.augmented_mass.transpose());
             worst[0] = worst[0].max(m_err);
