@@ -1,8 +1,9 @@
 //! Cost of one 1 ms step, standing and holding a 20 kg box (the scenes of `benches/step.rs`),
 //! robust to a loaded machine: the steps run in batches of 100 and the cheapest batch is kept.
 //!
-//! `cargo run -p haul-sim --release --example step_cost -- [--batches N]` prints one JSON line:
-//! `standing_us` and `holding_20kg_us` (minimum over batches, per step) and the medians.
+//! `cargo run -p haul-sim --release --example step_cost -- [--batches N] [--scene standing|holding]`
+//! prints one JSON line: `standing_us` and `holding_20kg_us` (minimum over batches, per step) and
+//! the medians; `--scene` runs one scene only (the other is reported as null).
 
 use std::time::Instant;
 
@@ -34,26 +35,47 @@ fn measure(world: &mut World, targets: &JointTargets, batches: usize) -> (f64, f
 
 fn main() {
     let mut batches = 100;
+    let mut scene = String::from("both");
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
-        if a == "--batches" {
-            batches = args
-                .next()
-                .and_then(|v| v.parse().ok())
-                .filter(|&b| b > 0)
-                .expect("--batches needs a positive integer");
-        } else {
-            panic!("unknown argument {a}");
+        match a.as_str() {
+            "--batches" => {
+                batches = args
+                    .next()
+                    .and_then(|v| v.parse().ok())
+                    .filter(|&b| b > 0)
+                    .expect("--batches needs a positive integer");
+            }
+            "--scene" => scene = args.next().expect("--scene needs standing or holding"),
+            _ => panic!("unknown argument {a}"),
         }
     }
+    assert!(
+        ["both", "standing", "holding"].contains(&scene.as_str()),
+        "--scene must be standing or holding"
+    );
+    let fmt =
+        |r: Option<(f64, f64)>| r.map(|(min, med)| (format!("{min:.1}"), format!("{med:.1}")));
+    let none = || ("null".to_string(), "null".to_string());
 
-    let mut world = World::new(WorldConfig::for_workspace(&root())).expect("world");
-    let targets = JointTargets {
-        q_rad: world.initial_q_rad(),
-        grip: [GripCommand::Keep; 2],
-    };
-    let standing = measure(&mut world, &targets, batches);
+    let standing = (scene != "holding").then(|| {
+        let mut world = World::new(WorldConfig::for_workspace(&root())).expect("world");
+        let targets = JointTargets {
+            q_rad: world.initial_q_rad(),
+            grip: [GripCommand::Keep; 2],
+        };
+        measure(&mut world, &targets, batches)
+    });
+    let holding = (scene != "standing").then(|| holding(batches));
+    let (s_min, s_med) = fmt(standing).unwrap_or_else(none);
+    let (h_min, h_med) = fmt(holding).unwrap_or_else(none);
+    println!(
+        "{{\"standing_us\": {s_min}, \"standing_median_us\": {s_med}, \"holding_20kg_us\": {h_min}, \"holding_20kg_median_us\": {h_med}}}"
+    );
+}
 
+/// The holding scene: (min, median) µs per step.
+fn holding(batches: usize) -> (f64, f64) {
     let mut cfg = WorldConfig::for_workspace(&root());
     cfg.object = Some(ObjectSource::Spec(Box::new(box20())));
     cfg.hold_object_at_start = true;
@@ -69,11 +91,7 @@ fn main() {
         q_rad: q,
         grip: [GripCommand::Keep; 2],
     };
-    let holding = measure(&mut world, &targets, batches);
+    let result = measure(&mut world, &targets, batches);
     assert_eq!(world.held(), [true, true], "the box stayed in the hands");
-
-    println!(
-        "{{\"standing_us\": {:.1}, \"standing_median_us\": {:.1}, \"holding_20kg_us\": {:.1}, \"holding_20kg_median_us\": {:.1}}}",
-        standing.0, standing.1, holding.0, holding.1
-    );
+    result
 }

@@ -197,11 +197,11 @@ fn compare(split: bool, configs: usize, vel_scale: f64, seed: u64) -> [f64; 4] {
             let guard = dt * mb.generalized_velocity().amax() >= 1.0e-3;
             let reference = mb.dev_dynamics_snapshot(dt, &mut bodies, true);
             let new = mb.dev_dynamics_snapshot(dt, &mut bodies, false);
-            // The constraint solver's `M⁻¹·b` (tree-sparse Cholesky now, LU before), for unit and
-            // dense right-hand sides.
+            // The constraint solver's `M⁻¹·b` (the in-place LU now, nalgebra's LU before), for
+            // unit and dense right-hand sides.
             assert_eq!(
                 mb.inv_augmented_mass().kind(),
-                MassMatrixFactorizationKind::TreeCholesky
+                MassMatrixFactorizationKind::Lu
             );
             let ref_lu = reference.augmented_mass.clone().lu();
             let mut solve_err: f64 = 0.0;
