@@ -1,7 +1,8 @@
-//! The vendored rapier's optimized multibody mass-matrix assembly and factorizations
-//! (`vendor/rapier3d-f64/PATCHES.md`) give the same mass matrices and free accelerations as the
-//! original dense algorithm of rapier 0.36.1, kept in the vendored crate as
-//! `update_mass_matrix_reference` and run through `Multibody::dev_dynamics_snapshot`.
+//! The vendored rapier's optimized multibody body jacobians, mass-matrix assembly (the opt-in
+//! `fast-multibody-dynamics` path) and factorizations (`vendor/rapier3d-f64/PATCHES.md`) give the
+//! same jacobians, mass matrices, free accelerations and `M⁻¹·b` as the original algorithms of
+//! rapier 0.36.1, kept in the vendored crate as `update_mass_matrix_reference` and run through
+//! `Multibody::dev_dynamics_snapshot`.
 //!
 //! Models: the HRP-2 URDF as one multibody (free base, 30 revolute joints: a branching tree), and
 //! as the five multibodies the simulator builds (trunk with a free base, each limb on a free
