@@ -3,18 +3,29 @@
 //! copies reference-counted values) and halts.
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::cell::Cell;
 
 use haul_engine::{Loader, Registry};
 
 struct Counting;
 
-static ALLOCS: AtomicUsize = AtomicUsize::new(0);
+thread_local! {
+    // Per thread: the test harness runs other tests (which load trees) on other threads at the
+    // same time, and their allocations are not the tick path's. A `const` initialiser, so the
+    // counter itself never allocates.
+    static ALLOCS: Cell<usize> = const { Cell::new(0) };
+}
+
+/// Allocations made so far on this thread.
+fn allocs() -> usize {
+    ALLOCS.with(Cell::get)
+}
 
 // SAFETY: forwards to the system allocator unchanged; only counts calls.
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCS.fetch_add(1, Ordering::Relaxed);
+        // `try_with`: a thread being torn down has no counter left; its allocations are not ours.
+        let _ = ALLOCS.try_with(|c| c.set(c.get() + 1));
         // SAFETY: same contract as the caller's.
         unsafe { System.alloc(layout) }
     }
@@ -97,12 +108,12 @@ fn ticking_and_halting_allocate_nothing() {
         let mut tree = Loader::new(&reg).load_str(yaml, "t.yaml").expect("loads");
         // One warm-up tick: nothing is lazily allocated later either, but keep the count clean.
         tree.tick(0.0, &mut ());
-        let before = ALLOCS.load(Ordering::Relaxed);
+        let before = allocs();
         for k in 1..2000 {
             tree.tick(k as f64 * 0.01, &mut ());
         }
         tree.halt(&mut ());
-        let after = ALLOCS.load(Ordering::Relaxed);
+        let after = allocs();
         assert_eq!(
             after - before,
             0,
