@@ -1,7 +1,7 @@
 //! The run-time [`Kind`] of each built-in node, from its compiled definition and bindings.
 
-use crate::load::compile::DNode;
 use super::Instantiator;
+use crate::load::compile::DNode;
 use crate::ports::Binding;
 use crate::status::Status;
 use crate::tree::{CmpOp, Kind};

@@ -1,9 +1,9 @@
 //! Instantiating a `state_machine`: one `state` node per state, each with its child.
 
-use crate::load::compile::DNode;
-use crate::load::fsm::{FsmDef, STATUS_OUTCOMES, Target};
 use super::Instantiator;
 use crate::exec::{Next, StateRow};
+use crate::load::compile::DNode;
+use crate::load::fsm::{FsmDef, STATUS_OUTCOMES, Target};
 use crate::tree::{Kind, Node, NodeMeta};
 use std::rc::Rc;
 
