@@ -3,7 +3,7 @@
 
 mod common;
 
-use common::{bt_run, root};
+use common::{bt_run, root, summary};
 use std::path::{Path, PathBuf};
 use std::process::Output;
 
@@ -171,13 +171,8 @@ fn every_corpus_tree_exits_2_with_a_located_error_and_no_panic() {
 #[test]
 fn json_summary_reports_the_final_main_blackboard() {
     let o = bt_run(&["tests/trees/blackboard_outputs.yaml", "--json"]);
-    assert_eq!(
-        o.status.code(),
-        Some(0),
-        "stderr: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    let j: serde_json::Value = serde_json::from_str(&last_line(&o)).expect("summary is JSON");
+    let j = summary(&o);
+    assert_eq!(o.status.code(), Some(0), "{j}");
     let bb = j["blackboard"]
         .as_object()
         .expect("blackboard is an object");
