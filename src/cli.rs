@@ -118,6 +118,23 @@ pub fn main_with<H: WorldHook>(hook: H) -> ExitCode {
     run_args(hook, &args)
 }
 
+/// Whether the tree of `args` uses nodes beyond the built-in ones (robot leaves), so that it
+/// must run against the simulator even without `--object` (then in an empty world). A tree
+/// that does not load at all is left to the normal path, which reports its errors.
+pub fn needs_robot(args: &Args) -> bool {
+    let Some(tree) = &args.tree else {
+        return false;
+    };
+    if args.dot {
+        return false;
+    }
+    let builtin: Registry<()> = Registry::new();
+    match Loader::new(&builtin).load_file(tree) {
+        Ok(_) => false,
+        Err(e) => e.to_string().contains("unknown node"),
+    }
+}
+
 /// Runs with already-parsed arguments.
 pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
     let wall = Instant::now();

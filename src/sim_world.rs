@@ -18,6 +18,7 @@ use haul_behaviors::control::controller::{Controller, ControllerConfig};
 use haul_behaviors::leaves::VerdictRecord;
 use haul_behaviors::leaves::context::{MissionConfig, MissionContext};
 use haul_behaviors::model::RobotModel;
+use haul_behaviors::object_model::ObjectModel;
 use haul_behaviors::registry::register_robot_leaves;
 use haul_behaviors::robot_io::Robot;
 use haul_behaviors::strategy::StrategySet;
@@ -58,6 +59,8 @@ impl SimHook {
 pub struct SimWorld {
     robot: SimRobot,
     ctx: MissionContext,
+    /// The waist's ground-truth pose at t = 0 (`robot_displacement_m`, `robot_yaw_rad`).
+    waist_start: Isometry3<f64>,
     object_start: Option<Isometry3<f64>>,
     /// The object's ground truth, one sample per control period from t = 0 (metrics only).
     object_samples: Vec<ObjectSample>,
@@ -262,7 +265,7 @@ fn object_source(object: &str) -> ObjectSource {
     }
 }
 
-fn build(root: &Path, object: &str, seed: u64, noise: bool) -> Result<SimWorld, String> {
+fn build(root: &Path, object: Option<&str>, seed: u64, noise: bool) -> Result<SimWorld, String> {
     let urdf = root.join("robots/hrp2/hrp2.urdf");
     if !urdf.is_file() {
         return Err(format!(
@@ -271,7 +274,7 @@ fn build(root: &Path, object: &str, seed: u64, noise: bool) -> Result<SimWorld, 
         ));
     }
     let mut config = WorldConfig::for_workspace(root);
-    config.object = Some(object_source(object));
+    config.object = object.map(object_source);
     config.seed = seed;
     if noise {
         config.noise = haul_sim::SensorNoise::hrp2_class(seed);
@@ -281,9 +284,12 @@ fn build(root: &Path, object: &str, seed: u64, noise: bool) -> Result<SimWorld, 
     if model.joint_names() != robot.joint_names() {
         return Err("the controller's and the simulator's joint orders differ".into());
     }
-    let object_model = match robot.object_model() {
-        Some(m) => m.map_err(|e| e.to_string())?,
-        None => return Err(format!("object `{object}` gave no kinematic description")),
+    let object_model = match (object, robot.object_model()) {
+        (None, _) => ObjectModel::none(),
+        (Some(_), Some(m)) => m.map_err(|e| e.to_string())?,
+        (Some(object), None) => {
+            return Err(format!("object `{object}` gave no kinematic description"));
+        }
     };
     let strategies =
         StrategySet::load_dir(&root.join("trees/strategies")).map_err(|e| e.to_string())?;
@@ -312,6 +318,7 @@ fn build(root: &Path, object: &str, seed: u64, noise: bool) -> Result<SimWorld, 
     let mut world = SimWorld {
         robot,
         ctx,
+        waist_start: truth.waist,
         object_start,
         object_samples: Vec::new(),
         max_lowest_corner_z_m: 0.0,
@@ -332,9 +339,6 @@ impl WorldHook for SimHook {
         object: Option<&str>,
         seed: u64,
     ) -> Result<Box<dyn World<MissionContext>>, String> {
-        let Some(object) = object else {
-            return Err("robot trees need --object NAME|PATH (see objects/)".into());
-        };
         Ok(Box::new(build(&self.root, object, seed, self.noise)?))
     }
 }
@@ -402,6 +406,16 @@ impl World<MissionContext> for SimWorld {
                 json!(self.max_lowest_corner_z_m.max(0.0)),
             );
         }
+        let d = truth.waist.translation.vector - self.waist_start.translation.vector;
+        m.insert("robot_displacement_m".into(), json!([d.x, d.y, d.z]));
+        let yaw = |p: &Isometry3<f64>| {
+            let r = p.rotation.to_rotation_matrix();
+            r[(1, 0)].atan2(r[(0, 0)])
+        };
+        let turn = yaw(&truth.waist) - yaw(&self.waist_start);
+        let turn = (turn + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
+        m.insert("robot_yaw_rad".into(), json!(turn));
+        m.insert("steps".into(), json!(self.ctx.controller.state().steps));
         m.insert(
             "spo".into(),
             Value::Array(

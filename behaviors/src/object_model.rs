@@ -245,6 +245,18 @@ impl ObjectModel {
         })
     }
 
+    /// No object at all (a robot mission in an empty world, e.g. walking alone): no boxes, no
+    /// grasp candidates, at the world origin. Leaves that need an object fail on it with "no
+    /// grasp pair".
+    pub fn none() -> ObjectModel {
+        ObjectModel {
+            name: "none".into(),
+            pose: Isometry3::identity(),
+            boxes: Vec::new(),
+            grasp_points: Vec::new(),
+        }
+    }
+
     /// Reads the `name` and `kinematic:` parts of a catalog file (`objects/NAME.yaml`), ignoring
     /// every other part. Errors carry `origin:line:column` when YAML locates them.
     pub fn from_catalog_yaml(src: &str, origin: &str) -> Result<ObjectModel, ObjectModelError> {

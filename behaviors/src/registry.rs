@@ -9,10 +9,11 @@ use crate::leaves::hands::{Grip, Reach};
 use crate::leaves::key_motion_spo::KeyMotionSpo;
 use crate::leaves::leaving_floor_spo::LeavingFloorSpo;
 use crate::leaves::tilt_slide_spo::TiltSlideSpo;
+use crate::leaves::walking::{Step, WalkTo};
 
 /// Adds `reach`, `grasp`, `release`, `leaving_floor_spo`, `tilt_slide_spo`, `key_motion_spo`,
-/// `strategy_for_verdict`, `select_grasp_point`, `execute_strategy`, `mission_failure` and
-/// `strings_equal`.
+/// `strategy_for_verdict`, `select_grasp_point`, `execute_strategy`, `walk_to`, `step`,
+/// `mission_failure` and `strings_equal`.
 pub fn register_robot_leaves(reg: &mut Registry<MissionContext>) -> Result<(), RegistryError> {
     reg.register(Reach::spec(), Reach::make)?;
     reg.register(Grip::spec(true), Grip::make_grasp)?;
@@ -21,6 +22,8 @@ pub fn register_robot_leaves(reg: &mut Registry<MissionContext>) -> Result<(), R
     reg.register(TiltSlideSpo::spec(), TiltSlideSpo::make)?;
     reg.register(KeyMotionSpo::spec(), KeyMotionSpo::make)?;
     reg.register(ExecuteStrategy::spec(), ExecuteStrategy::make)?;
+    reg.register(WalkTo::spec(), WalkTo::make)?;
+    reg.register(Step::spec(), Step::make)?;
     reg.register_sync(
         choice::strategy_for_verdict_spec(),
         choice::strategy_for_verdict,

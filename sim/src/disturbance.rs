@@ -1,5 +1,5 @@
-//! Disturbances a test can script: a push on the object for a while, mass added mid-run, and
-//! obstacle boxes.
+//! Disturbances a test can script: a push on the object or on a robot link for a while, mass
+//! added mid-run, and obstacle boxes.
 
 use nalgebra::{Isometry3, Vector3};
 
@@ -19,6 +19,18 @@ pub enum Disturbance {
         force_n: Vector3<f64>,
         /// Application point, object frame, m.
         point_object_m: Vector3<f64>,
+    },
+    /// An external force on a robot link during `[start_s, start_s + duration_s)`, applied at
+    /// the link's centre of mass (a shove on the waist while walking).
+    RobotForce {
+        /// Start time, s.
+        start_s: f64,
+        /// Duration, s.
+        duration_s: f64,
+        /// Force, world frame, N.
+        force_n: Vector3<f64>,
+        /// The URDF link pushed (e.g. `BODY`, the waist).
+        link: String,
     },
     /// A point mass fixed to the object from time `at_s` on (the 8 kg weight of Fig. 16 (15)).
     AddMass {
@@ -48,6 +60,12 @@ impl Disturbance {
                     && fin(force_n)
                     && fin(point_object_m)
             }
+            Disturbance::RobotForce {
+                start_s,
+                duration_s,
+                force_n,
+                ..
+            } => start_s.is_finite() && duration_s.is_finite() && *duration_s >= 0.0 && fin(force_n),
             Disturbance::AddMass {
                 at_s,
                 mass_kg,

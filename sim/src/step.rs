@@ -77,6 +77,37 @@ impl World {
     }
 
     /// Applies grasp springs and disturbances as forces for the coming step.
+    /// Scripted pushes on robot links (`Disturbance::RobotForce`): the pushed links' forces are
+    /// reset every period and the pushes active now added.
+    fn apply_robot_pushes(&mut self) {
+        let Some(r) = self.robot.as_ref() else {
+            return;
+        };
+        let t = self.time_s;
+        for (d, _) in &self.disturbances {
+            if let Disturbance::RobotForce { link, .. } = d {
+                if let Some(l) = r.model.link_index(link) {
+                    self.phys.bodies[r.body.link_body[l]].reset_forces(true);
+                }
+            }
+        }
+        for (d, _) in &self.disturbances {
+            if let Disturbance::RobotForce {
+                start_s,
+                duration_s,
+                force_n,
+                link,
+            } = d
+            {
+                if t >= *start_s && t < *start_s + *duration_s {
+                    if let Some(l) = r.model.link_index(link) {
+                        self.phys.bodies[r.body.link_body[l]].add_force(from_na(force_n), true);
+                    }
+                }
+            }
+        }
+    }
+
     fn apply_forces(&mut self) {
         let Some(o) = self.object.as_ref() else {
             return;
@@ -168,6 +199,7 @@ impl World {
                         added.push((*mass_kg, *point_object_m));
                     }
                 }
+                Disturbance::RobotForce { .. } => {}
             }
         }
         if new_mass {
@@ -217,6 +249,7 @@ impl World {
         for side in 0..2 {
             self.apply_grip(side, targets.grip[side]);
         }
+        self.apply_robot_pushes();
         self.apply_forces();
         self.phys.step();
         self.steps += 1;

@@ -393,6 +393,19 @@ impl World {
     /// Adds a scripted disturbance.
     pub fn add_disturbance(&mut self, d: Disturbance) -> Result<(), SimError> {
         d.validate()?;
+        if let Disturbance::RobotForce { link, .. } = &d {
+            let known = self
+                .robot
+                .as_ref()
+                .is_some_and(|r| r.model.link_index(link).is_some());
+            if !known {
+                return Err(SimError::Input {
+                    message: format!("a push on robot link {link:?}, which the robot does not have"),
+                });
+            }
+            self.disturbances.push((d, false));
+            return Ok(());
+        }
         if self.object.is_none() {
             return Err(SimError::Input {
                 message: "a disturbance needs an object in the world".into(),

@@ -19,9 +19,15 @@ fn main() -> ExitCode {
         }
     };
     // Robot trees run against the simulator, built from the checkout bt-run is started in;
-    // a tree of built-in nodes needs no simulator (and no --object). --check and --to-xml
-    // only load, but know the robot leaves.
-    if args.object.is_some() || args.list_nodes || args.check || args.to_xml.is_some() {
+    // a tree of built-in nodes needs no simulator (and no --object); a robot tree without
+    // --object runs in an empty world (the robot alone). --check and --to-xml only load, but
+    // know the robot leaves.
+    if args.object.is_some()
+        || args.list_nodes
+        || args.check
+        || args.to_xml.is_some()
+        || haul::cli::needs_robot(&args)
+    {
         haul::cli::run_args(
             haul::sim_world::SimHook::new(".").with_noise(args.noise),
             &args,

@@ -3,6 +3,7 @@
 pub mod controller;
 pub mod force_estimator;
 pub mod force_limit;
+pub mod gait;
 pub mod ik_settings;
 pub mod impedance;
 pub mod motion_error;

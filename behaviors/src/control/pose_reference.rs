@@ -80,6 +80,29 @@ impl PoseReference {
         }
     }
 
+    /// The same reference with every pose left-multiplied by `by` (a reference expressed in a
+    /// frame that moved by `by`, put back in the world).
+    pub fn transformed(&self, by: &Isometry3<f64>) -> PoseReference {
+        match self {
+            PoseReference::Free => PoseReference::Free,
+            PoseReference::Hold(p) => PoseReference::Hold(by * p),
+            PoseReference::Move {
+                from,
+                to,
+                start_s,
+                duration_s,
+            } => PoseReference::Move {
+                from: by * from,
+                to: by * to,
+                start_s: *start_s,
+                duration_s: *duration_s,
+            },
+            PoseReference::Samples(s) => {
+                PoseReference::Samples(s.iter().map(|(t, p)| (*t, by * p)).collect())
+            }
+        }
+    }
+
     /// Sim time at which the reference stops changing, s (`None` for free or held hands).
     pub fn end_s(&self) -> Option<f64> {
         match self {

@@ -9,6 +9,7 @@
 //! * [`choice`]: `strategy_for_verdict`, `select_grasp_point`, `mission_failure`,
 //!   `strings_equal`.
 //! * [`execute_strategy`]: eq. (1) motion -> hand poses -> controller, estimator on.
+//! * [`walking`]: `walk_to` and `step` (issue 13).
 //!
 //! [`crate::registry::register_robot_leaves`] registers them all. Every leaf only sends requests
 //! to the controller and reads its state; a failing leaf records why in
@@ -26,6 +27,7 @@ pub mod leaving_floor_spo;
 pub mod record;
 pub mod strategy_cycle;
 pub mod tilt_slide_spo;
+pub mod walking;
 
 pub use context::{MissionConfig, MissionContext, ThresholdError};
 pub use record::{MissionRecord, SignalSample, VerdictRecord};

@@ -12,7 +12,7 @@ impl Controller {
     /// impedance offset of eq. (27) and the grip compensation are added to make the command.
     /// `None` for a free hand.
     pub fn hand_reference(&self, side: Side) -> Option<Isometry3<f64>> {
-        self.hands[side.index()].at(self.state.time_s)
+        self.reference_at(side.index(), self.state.time_s)
     }
 
     /// Holds every hand where it is now while its impedance stays on: the hold is the hand's
@@ -30,7 +30,7 @@ impl Controller {
                 continue;
             }
             let command = self.state.hand_command[i];
-            let pose = match (self.hands[i].at(t), &self.impedance[i]) {
+            let pose = match (self.reference_at(i, t), &self.impedance[i]) {
                 (Some(reference), Some(imp)) => {
                     let with_offset = imp.apply_offset(&reference);
                     let turn = command.rotation * with_offset.rotation.inverse();
@@ -38,7 +38,7 @@ impl Controller {
                 }
                 _ => command,
             };
-            self.hands[i] = PoseReference::Hold(pose);
+            self.hands[i] = PoseReference::Hold(self.uncarried(pose));
         }
     }
 
@@ -54,7 +54,7 @@ impl Controller {
     pub fn hold_hand(&mut self, side: Side) {
         let i = side.index();
         if !matches!(self.hands[i], PoseReference::Free) {
-            self.hands[i] = PoseReference::Hold(self.state.hand_command[i]);
+            self.hands[i] = PoseReference::Hold(self.uncarried(self.state.hand_command[i]));
         }
     }
 

@@ -26,7 +26,8 @@ use crate::control::force_estimator::{ForceEstimator, ForceEstimatorParams};
 use crate::control::force_limit::hand_force_limit;
 use crate::control::impedance::{HandImpedance, ImpedanceParams};
 use crate::control::motion_error::{MotionErrorDetector, MotionErrorParams, MotionEvent};
-use crate::control::pose_reference::{PoseReference, min_jerk};
+use crate::control::gait::{GaitParams, Stabilizer, StabilizerParams, WalkPlan};
+use crate::control::pose_reference::PoseReference;
 use crate::control::preview_control::{PreviewController, PreviewParams};
 use crate::control::whole_body_ik::{HandTarget, IkConfig, IkError, IkTargets, WholeBodyIk};
 use crate::control::zmp_modification::ZmpModifier;
@@ -34,6 +35,7 @@ use crate::model::{BaseEstimator, FrameId, KinematicState, RobotModel, gravity_t
 use crate::robot_io::{ForceSensor, GRASP_FRAMES, GripRequest, Side, Wrench};
 
 pub use error::ControlError;
+use force_ramp::ForceRamp;
 
 /// IK step used to decide whether a requested pose is reachable, s.
 const REACH_CHECK_DT_S: f64 = 0.02;
@@ -83,6 +85,10 @@ pub struct ControllerConfig {
     /// loses almost nothing against waiting the whole window, and saves 0.6 s on every force
     /// change (a pivot mission makes about seven).
     pub force_ramp_lead_s: f64,
+    /// Timing, shape and stride limits of the gait (issue 13).
+    pub gait: GaitParams,
+    /// The foot damping stabilizer, active while walking.
+    pub stabilizer: StabilizerParams,
 }
 
 impl Default for ControllerConfig {
@@ -97,6 +103,8 @@ impl Default for ControllerConfig {
             motion_error: MotionErrorParams::default(),
             zmp_offset_m: Vector2::zeros(),
             force_ramp_lead_s: 1.0,
+            gait: GaitParams::default(),
+            stabilizer: StabilizerParams::default(),
         }
     }
 }
@@ -131,6 +139,14 @@ pub struct ControllerState {
     pub ik_hand_error: (f64, f64),
     /// Motion and separation events since the start, in order.
     pub events: Vec<MotionEvent>,
+    /// Sole-frame targets of the feet given to the IK (after the stabilizer), `[left, right]`.
+    pub feet_target: [Isometry3<f64>; 2],
+    /// Which feet support the robot (plan and sole load), `[left, right]`.
+    pub support: [bool; 2],
+    /// Footsteps landed since the start.
+    pub steps: usize,
+    /// Whether a walk is under way.
+    pub walking: bool,
 }
 
 /// Everything that exists once the first frame has been read.
@@ -166,32 +182,14 @@ pub struct Controller {
     force_ramp: [Option<ForceRamp>; 2],
     state: ControllerState,
     zmp_window: Vec<Vector2<f64>>,
-}
-
-/// A linear ramp of a hand's target wrench.
-#[derive(Clone, Copy, Debug)]
-struct ForceRamp {
-    from: Wrench,
-    to: Wrench,
-    start_s: f64,
-    duration_s: f64,
-}
-
-impl ForceRamp {
-    /// Minimum-jerk fraction of the ramp done at `time_s`, in [0, 1].
-    fn fraction(&self, time_s: f64) -> f64 {
-        min_jerk((time_s - self.start_s) / self.duration_s)
-    }
-
-    /// The wrench at `time_s`, and whether the ramp is over.
-    fn at(&self, time_s: f64) -> (Wrench, bool) {
-        let a = self.fraction(time_s);
-        let w = Wrench {
-            force: self.from.force.lerp(&self.to.force, a),
-            torque: self.from.torque.lerp(&self.to.torque, a),
-        };
-        (w, time_s >= self.start_s + self.duration_s)
-    }
+    /// The walk under way, if any.
+    walk: Option<WalkPlan>,
+    /// While a walk carries the hands: the feet's middle frame at its start (hand references
+    /// move with the middle frame, see `walking.rs`).
+    carry_from: Option<Isometry3<f64>>,
+    stabilizer: Stabilizer,
+    /// Footsteps of the walks already over.
+    steps_before_walk: usize,
 }
 
 /// Frame ids resolved once.
@@ -231,6 +229,8 @@ impl Controller {
                 id(ForceSensor::Ankle(Side::Right).frame())?,
             ],
         };
+        config.gait.validate().map_err(ControlError::BadConfig)?;
+        let stabilizer = Stabilizer::new(config.stabilizer);
         let zmp = ZmpModifier::new(model.total_mass_kg())
             .map_err(|e| ControlError::BadConfig(format!("{e:?}")))?;
         Ok(Controller {
@@ -247,6 +247,10 @@ impl Controller {
             force_ramp: [None, None],
             state: ControllerState::default(),
             zmp_window: Vec::new(),
+            walk: None,
+            carry_from: None,
+            stabilizer,
+            steps_before_walk: 0,
             model,
         })
     }
@@ -302,8 +306,8 @@ impl Controller {
         for (i, goal) in goals.into_iter().enumerate() {
             if let Some(to) = goal {
                 self.hands[i] = PoseReference::Move {
-                    from: self.state.hand_command[i],
-                    to,
+                    from: self.uncarried(self.state.hand_command[i]),
+                    to: self.uncarried(to),
                     start_s: self.state.time_s,
                     duration_s,
                 };
@@ -331,7 +335,12 @@ impl Controller {
             goals[side.index()] = Some(*p);
             self.check_reach(goals)?;
         }
-        self.hands[side.index()] = PoseReference::Samples(samples);
+        let uncarry = self.carry_transform(self.state.time_s).map(|c| c.inverse());
+        let samples = match uncarry {
+            Some(u) => PoseReference::Samples(samples).transformed(&u),
+            None => PoseReference::Samples(samples),
+        };
+        self.hands[side.index()] = samples;
         Ok(())
     }
 
@@ -362,8 +371,13 @@ impl Controller {
             self.check_reach([Some(l.1), Some(r.1)])?;
         }
         let [left, right] = samples;
-        self.hands[0] = PoseReference::Samples(left);
-        self.hands[1] = PoseReference::Samples(right);
+        let uncarry = self.carry_transform(self.state.time_s).map(|c| c.inverse());
+        for (i, s) in [left, right].into_iter().enumerate() {
+            self.hands[i] = match uncarry {
+                Some(u) => PoseReference::Samples(s).transformed(&u),
+                None => PoseReference::Samples(s),
+            };
+        }
         Ok(())
     }
 
@@ -590,7 +604,9 @@ impl Controller {
         let mut targets = self.ik_targets(run);
         for (i, goal) in goals.iter().enumerate() {
             let end = self.hands[i].end_s().unwrap_or(self.state.time_s);
-            targets.hands[i] = goal.or_else(|| self.hands[i].at(end)).map(HandTarget::new);
+            targets.hands[i] = goal
+                .or_else(|| self.reference_at(i, end))
+                .map(HandTarget::new);
         }
         // Reachability, not speed: a coarse 20 ms step lets joints travel v_max * 0.02 per
         // iteration, so 1000 iterations cover any joint's whole range (<= 4.9 rad at >= 2.2 rad/s).
@@ -627,7 +643,7 @@ impl Controller {
     }
 
     fn ik_targets(&self, run: &Running) -> IkTargets {
-        let hand = |i: usize| self.hands[i].at(self.state.time_s).map(HandTarget::new);
+        let hand = |i: usize| self.reference_at(i, self.state.time_s).map(HandTarget::new);
         IkTargets {
             hands: [hand(0), hand(1)],
             feet: run.feet,
@@ -637,5 +653,7 @@ impl Controller {
 }
 
 mod error;
+mod force_ramp;
 mod holds;
 mod update;
+mod walking;

@@ -14,6 +14,10 @@ use crate::robot_io::{GripRequest, IMU_FRAME, JointCommand, SensorFrame, Wrench}
 /// Below this total sole load, N, the measured ZMP is undefined (the robot is in the air).
 const MIN_SOLE_LOAD_N: f64 = 20.0;
 
+/// A foot the walk puts down supports the robot (for the base estimate) once its sole
+/// carries more than this, N (5 % of the robot's weight; the sole sensor's bias is up to 5 N).
+const MIN_FOOT_LOAD_N: f64 = 30.0;
+
 fn service<E: std::fmt::Debug>(what: &'static str) -> impl Fn(E) -> ControlError {
     move |e| ControlError::Service(format!("{what}: {e:?}"))
 }
@@ -24,13 +28,13 @@ impl Controller {
     /// modification is off.
     fn modified_reference(
         &self,
-        run: &Running,
+        base_m: &Vector2<f64>,
         points: &[nalgebra::Vector3<f64>; 2],
         active: [bool; 2],
         wrenches: &[Wrench; 2],
     ) -> Result<Vector2<f64>, ControlError> {
         if !self.config.zmp_modification {
-            return Ok(run.zmp_ref_m);
+            return Ok(*base_m);
         }
         let mut hands = [HandWrench::default(); 2];
         let mut n = 0;
@@ -44,7 +48,7 @@ impl Controller {
             }
         }
         self.zmp
-            .modified_zmp_reference(&run.zmp_ref_m, &hands[..n])
+            .modified_zmp_reference(base_m, &hands[..n])
             .map_err(service("ZMP modification"))
     }
 
@@ -117,6 +121,8 @@ impl Controller {
         }
         self.state.com_target_m = Vector2::new(com.x, com.y);
         self.state.zmp_ref_m = zmp_ref_m;
+        self.state.feet_target = feet;
+        self.state.support = [true, true];
         self.state.time_s = frame.time_s;
         self.running = Some(Running {
             base_estimator,
@@ -138,10 +144,24 @@ impl Controller {
         self.state.time_s = t;
         self.state.holding = frame.holding;
 
+        // 0. The walk's plan now: feet, support, the gait's ZMP reference (standing: the feet
+        // where they stand and the support centre).
+        let plan = self.walk.as_ref();
+        let planned_feet = plan.map_or(run.feet, |p| p.feet(t));
+        let plan_support = plan.map_or([true, true], |p| p.phase(t).supporting());
+        let gait_zmp_m = plan.map_or(run.zmp_ref_m, |p| p.zmp_m(t));
+        // A foot supports when the plan puts it down and its sole carries load (a late
+        // landing is anchored only once it touches).
+        let mut support = [0, 1].map(|i| plan_support[i] && frame.ankle[i].force.z > MIN_FOOT_LOAD_N);
+        if !support[0] && !support[1] {
+            support = plan_support;
+        }
+        self.state.support = support;
+
         // 1. Where the robot is, and what it feels.
         let base = run
             .base_estimator
-            .update(&frame.q, &frame.imu.orientation, [true, true])
+            .update(&frame.q, &frame.imu.orientation, support)
             .map_err(ControlError::Model)?;
         run.q_rad.clone_from(&frame.q);
         self.state.base = base;
@@ -186,7 +206,7 @@ impl Controller {
         // 3. References, and eq. (27) on the force error.
         let mut targets = [None, None];
         for (i, target) in targets.iter_mut().enumerate() {
-            let Some(reference) = self.hands[i].at(t) else {
+            let Some(reference) = self.reference_at(i, t) else {
                 if let Some(imp) = self.impedance[i].as_mut() {
                     imp.reset();
                 }
@@ -235,11 +255,26 @@ impl Controller {
             self.state.hand_command[1].translation.vector,
         ];
         let active = [targets[0].is_some(), targets[1].is_some()];
-        let now = self.modified_reference(run, &points, active, &self.state.target_wrench)?;
-        // Without a planned ramp the future is held at today's sample, which preview control
-        // applies through its gains' suffix sum in one product: one sample is enough.
-        let planned = self.force_ramp.iter().any(Option::is_some);
-        if planned {
+        let now = self.modified_reference(&gait_zmp_m, &points, active, &self.state.target_wrench)?;
+        // Without a planned ramp or walk the future is held at today's sample, which preview
+        // control applies through its gains' suffix sum in one product: one sample is enough.
+        let walking = self.walk.is_some();
+        let planned = walking || self.force_ramp.iter().any(Option::is_some);
+        if let Some(plan) = &self.walk {
+            // Eq. (28) is affine in the reference with slope 1 − F_z / (M g) per axis (hand
+            // points held): each future gait sample moves the modified one by that much.
+            let unit = Vector2::new(1.0, 1.0);
+            let slope = self.modified_reference(
+                &(gait_zmp_m + unit),
+                &points,
+                active,
+                &self.state.target_wrench,
+            )? - now;
+            plan.fill_zmp(t, self.config.dt_s, &mut self.zmp_window);
+            for slot in self.zmp_window.iter_mut() {
+                *slot = now + (*slot - gait_zmp_m).component_mul(&slope);
+            }
+        } else if planned {
             self.zmp_window.fill(now);
         } else {
             self.zmp_window[0] = now;
@@ -252,15 +287,15 @@ impl Controller {
             let mut to = self.state.target_wrench;
             from[i] = ramp.from;
             to[i] = ramp.to;
-            let p0 = self.modified_reference(run, &points, active, &from)?;
-            let p1 = self.modified_reference(run, &points, active, &to)?;
+            let p0 = self.modified_reference(&gait_zmp_m, &points, active, &from)?;
+            let p1 = self.modified_reference(&gait_zmp_m, &points, active, &to)?;
             let a_now = ramp.fraction(t);
             for (j, slot) in self.zmp_window.iter_mut().enumerate() {
                 let a = ramp.fraction(t + j as f64 * self.config.dt_s);
                 *slot += (p1 - p0) * (a - a_now);
             }
         }
-        self.state.zmp_ref_m = run.zmp_ref_m;
+        self.state.zmp_ref_m = gait_zmp_m;
         let window = if planned {
             &self.zmp_window[..]
         } else {
@@ -272,10 +307,23 @@ impl Controller {
             .map_err(service("preview control"))?;
         self.state.com_target_m = cart.com_m;
 
-        // 6. One whole-body IK step.
+        // 6. One whole-body IK step; while walking the stabilizer turns the supporting feet.
+        let feet = if walking {
+            self.stabilizer.update(
+                self.config.dt_s,
+                &frame.ankle,
+                &soles,
+                support,
+                &planned_feet,
+                &gait_zmp_m,
+            )
+        } else {
+            planned_feet
+        };
+        self.state.feet_target = feet;
         let ik_targets = IkTargets {
             hands: targets,
-            feet: run.feet,
+            feet,
             com_xy_m: cart.com_m,
         };
         let report = run
@@ -307,6 +355,11 @@ impl Controller {
             )
             .map_err(service("motion-error detector"))?;
         }
+
+        if let Some(plan) = &self.walk {
+            self.state.steps = self.steps_before_walk + plan.steps_done(t);
+        }
+        self.finish_walk(run, t);
 
         let (_, q) = run.ik.theta_all();
         Ok(JointCommand {
