@@ -18,6 +18,8 @@ pub mod runner;
 pub mod sim_robot;
 pub mod sim_world;
 pub mod sweep;
+pub mod walk_meter;
+pub mod walk_trial;
 pub mod world;
 
 pub use runner::{Outcome, RunOptions, run};

@@ -413,7 +413,8 @@ impl World<MissionContext> for SimWorld {
             r[(1, 0)].atan2(r[(0, 0)])
         };
         let turn = yaw(&truth.waist) - yaw(&self.waist_start);
-        let turn = (turn + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
+        let turn =
+            (turn + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI;
         m.insert("robot_yaw_rad".into(), json!(turn));
         m.insert("steps".into(), json!(self.ctx.controller.state().steps));
         m.insert(

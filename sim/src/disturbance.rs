@@ -65,7 +65,9 @@ impl Disturbance {
                 duration_s,
                 force_n,
                 ..
-            } => start_s.is_finite() && duration_s.is_finite() && *duration_s >= 0.0 && fin(force_n),
+            } => {
+                start_s.is_finite() && duration_s.is_finite() && *duration_s >= 0.0 && fin(force_n)
+            }
             Disturbance::AddMass {
                 at_s,
                 mass_kg,

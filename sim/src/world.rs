@@ -400,7 +400,9 @@ impl World {
                 .is_some_and(|r| r.model.link_index(link).is_some());
             if !known {
                 return Err(SimError::Input {
-                    message: format!("a push on robot link {link:?}, which the robot does not have"),
+                    message: format!(
+                        "a push on robot link {link:?}, which the robot does not have"
+                    ),
                 });
             }
             self.disturbances.push((d, false));

@@ -8,11 +8,13 @@
 
 use std::rc::Rc;
 
-use haul_engine::{In, Leaf, LeafKind, LeafSpec, PortIndex, PortSpec, PortType, Status, TickCtx, Value};
+use haul_engine::{
+    In, Leaf, LeafKind, LeafSpec, PortIndex, PortSpec, PortType, Status, TickCtx, Value,
+};
 use nalgebra::{Isometry3, Translation3, UnitQuaternion};
 
-use crate::control::gait::footstep_planner::{middle_frame, yaw_of};
 use crate::control::gait::Footstep;
+use crate::control::gait::footstep_planner::{middle_frame, yaw_of};
 use crate::leaves::context::MissionContext;
 use crate::leaves::fail;
 use crate::robot_io::Side;
@@ -37,16 +39,32 @@ impl WalkTo {
             doc: "Walks so that the middle frame of the feet (halfway between the soles, facing their mean yaw) ends at (x_m, y_m) facing yaw_rad, in the world, relative to where the robot stands now (`robot`: x forward, y left), or relative to the object's believed frame (`object`). Footsteps are planned within the gait's stride, side and turn limits; success when the robot stands still at the goal, at once if it already stands there. With carry: true the hands' references move with the body (a held object is carried, a pushed one is pushed along).",
             kind: LeafKind::Action,
             ports: vec![
-                PortSpec::input("x_m", PortType::Float, "goal x of the feet's middle frame, m (in `frame`)")
-                    .with_default(Value::Float(0.0)),
+                PortSpec::input(
+                    "x_m",
+                    PortType::Float,
+                    "goal x of the feet's middle frame, m (in `frame`)",
+                )
+                .with_default(Value::Float(0.0)),
                 PortSpec::input("y_m", PortType::Float, "goal y, m (in `frame`)")
                     .with_default(Value::Float(0.0)),
-                PortSpec::input("yaw_rad", PortType::Float, "goal heading about z, rad, counter-clockwise (in `frame`)")
-                    .with_default(Value::Float(0.0)),
-                PortSpec::input("frame", PortType::Enum(FRAMES), "frame of the goal: world | robot | object")
-                    .with_default(Value::Str("world".into())),
-                PortSpec::input("carry", PortType::Bool, "move the hands' references with the body while walking")
-                    .with_default(Value::Bool(false)),
+                PortSpec::input(
+                    "yaw_rad",
+                    PortType::Float,
+                    "goal heading about z, rad, counter-clockwise (in `frame`)",
+                )
+                .with_default(Value::Float(0.0)),
+                PortSpec::input(
+                    "frame",
+                    PortType::Enum(FRAMES),
+                    "frame of the goal: world | robot | object",
+                )
+                .with_default(Value::Str("world".into())),
+                PortSpec::input(
+                    "carry",
+                    PortType::Bool,
+                    "move the hands' references with the body while walking",
+                )
+                .with_default(Value::Bool(false)),
             ],
         }
     }
@@ -62,7 +80,10 @@ impl WalkTo {
         }))
     }
 
-    fn goal(&self, ctx: &mut TickCtx<'_, MissionContext>) -> Result<(Isometry3<f64>, bool), String> {
+    fn goal(
+        &self,
+        ctx: &mut TickCtx<'_, MissionContext>,
+    ) -> Result<(Isometry3<f64>, bool), String> {
         let r = |e: haul_engine::PortError| e.to_string();
         let x = ctx.read(&self.x).map_err(r)?;
         let y = ctx.read(&self.y).map_err(r)?;
@@ -74,7 +95,10 @@ impl WalkTo {
         let base = match &*frame {
             "world" => Isometry3::identity(),
             "robot" => {
-                let feet = m.controller.stance().ok_or("the controller has not started")?;
+                let feet = m
+                    .controller
+                    .stance()
+                    .ok_or("the controller has not started")?;
                 middle_frame(&feet)
             }
             _ => {
@@ -139,15 +163,35 @@ impl Step {
             doc: "One footstep: the `side` foot moves by (dx_m, dy_m) and turns by dyaw_rad from where it stands, in the axes of the feet's middle frame (x forward, y left). The other foot stays. Success when the robot stands still on both feet again.",
             kind: LeafKind::Action,
             ports: vec![
-                PortSpec::input("side", PortType::Enum(&["left", "right"]), "the foot that steps: left | right"),
-                PortSpec::input("dx_m", PortType::Float, "forward displacement of the foot, m")
-                    .with_default(Value::Float(0.0)),
-                PortSpec::input("dy_m", PortType::Float, "leftward displacement of the foot, m")
-                    .with_default(Value::Float(0.0)),
-                PortSpec::input("dyaw_rad", PortType::Float, "turn of the foot, rad, counter-clockwise")
-                    .with_default(Value::Float(0.0)),
-                PortSpec::input("carry", PortType::Bool, "move the hands' references with the body")
-                    .with_default(Value::Bool(false)),
+                PortSpec::input(
+                    "side",
+                    PortType::Enum(&["left", "right"]),
+                    "the foot that steps: left | right",
+                ),
+                PortSpec::input(
+                    "dx_m",
+                    PortType::Float,
+                    "forward displacement of the foot, m",
+                )
+                .with_default(Value::Float(0.0)),
+                PortSpec::input(
+                    "dy_m",
+                    PortType::Float,
+                    "leftward displacement of the foot, m",
+                )
+                .with_default(Value::Float(0.0)),
+                PortSpec::input(
+                    "dyaw_rad",
+                    PortType::Float,
+                    "turn of the foot, rad, counter-clockwise",
+                )
+                .with_default(Value::Float(0.0)),
+                PortSpec::input(
+                    "carry",
+                    PortType::Bool,
+                    "move the hands' references with the body",
+                )
+                .with_default(Value::Bool(false)),
             ],
         }
     }
@@ -176,7 +220,10 @@ impl Step {
         );
         let carry = ctx.read(&self.carry).map_err(r)?;
         let gait = ctx.user().controller.config().gait;
-        if dx.abs() > gait.max_stride_m || dy.abs() > gait.max_side_m || dyaw.abs() > gait.max_turn_rad {
+        if dx.abs() > gait.max_stride_m
+            || dy.abs() > gait.max_side_m
+            || dyaw.abs() > gait.max_turn_rad
+        {
             return Err(format!(
                 "a step of ({dx} m, {dy} m, {dyaw} rad) is beyond the gait's limits ({} m, {} m, {} rad)",
                 gait.max_stride_m, gait.max_side_m, gait.max_turn_rad

@@ -28,4 +28,3 @@ impl ForceRamp {
         (w, time_s >= self.start_s + self.duration_s)
     }
 }
-

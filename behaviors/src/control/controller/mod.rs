@@ -24,9 +24,9 @@ use nalgebra::{DMatrix, DVector, Isometry3, Vector2, Vector3};
 
 use crate::control::force_estimator::{ForceEstimator, ForceEstimatorParams};
 use crate::control::force_limit::hand_force_limit;
+use crate::control::gait::{GaitParams, Stabilizer, StabilizerParams, WalkPlan};
 use crate::control::impedance::{HandImpedance, ImpedanceParams};
 use crate::control::motion_error::{MotionErrorDetector, MotionErrorParams, MotionEvent};
-use crate::control::gait::{GaitParams, Stabilizer, StabilizerParams, WalkPlan};
 use crate::control::pose_reference::PoseReference;
 use crate::control::preview_control::{PreviewController, PreviewParams};
 use crate::control::whole_body_ik::{HandTarget, IkConfig, IkError, IkTargets, WholeBodyIk};

@@ -152,8 +152,11 @@ impl Controller {
         let gait_zmp_m = plan.map_or(run.zmp_ref_m, |p| p.zmp_m(t));
         // A foot supports when the plan puts it down and its sole carries load (a late
         // landing is anchored only once it touches).
-        let mut support = [0, 1].map(|i| plan_support[i] && frame.ankle[i].force.z > MIN_FOOT_LOAD_N);
-        if !support[0] && !support[1] {
+        // Standing, both feet are anchored as before walking existed (a probe that unloads one
+        // foot must not move the estimate).
+        let mut support =
+            [0, 1].map(|i| plan_support[i] && frame.ankle[i].force.z > MIN_FOOT_LOAD_N);
+        if plan.is_none() || (!support[0] && !support[1]) {
             support = plan_support;
         }
         self.state.support = support;
@@ -255,7 +258,8 @@ impl Controller {
             self.state.hand_command[1].translation.vector,
         ];
         let active = [targets[0].is_some(), targets[1].is_some()];
-        let now = self.modified_reference(&gait_zmp_m, &points, active, &self.state.target_wrench)?;
+        let now =
+            self.modified_reference(&gait_zmp_m, &points, active, &self.state.target_wrench)?;
         // Without a planned ramp or walk the future is held at today's sample, which preview
         // control applies through its gains' suffix sum in one product: one sample is enough.
         let walking = self.walk.is_some();

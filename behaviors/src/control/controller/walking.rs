@@ -102,7 +102,8 @@ impl Controller {
         let (from, plan) = (self.carry_from.as_ref()?, self.walk.as_ref()?);
         let mut now = middle_frame(&plan.feet(time_s));
         // The swing foot's lift raises the midpoint; the hands must not bob with it.
-        now.translation = Translation3::new(now.translation.x, now.translation.y, from.translation.z);
+        now.translation =
+            Translation3::new(now.translation.x, now.translation.y, from.translation.z);
         Some(now * from.inverse())
     }
 

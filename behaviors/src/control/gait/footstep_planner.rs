@@ -124,7 +124,11 @@ pub fn plan_footsteps(
         return Ok(Vec::new());
     }
     let back_m = 0.6 * params.max_stride_m;
-    let fwd_limit = if d_local.x >= 0.0 { params.max_stride_m } else { back_m };
+    let fwd_limit = if d_local.x >= 0.0 {
+        params.max_stride_m
+    } else {
+        back_m
+    };
     let n_f = (d_local.x.abs() / fwd_limit)
         .max(d_local.y.abs() / params.max_side_m)
         .max(d_yaw.abs() / params.max_turn_rad)
@@ -141,7 +145,13 @@ pub fn plan_footsteps(
     } else {
         Side::Right
     };
-    let other = |s: Side| if s == Side::Left { Side::Right } else { Side::Left };
+    let other = |s: Side| {
+        if s == Side::Left {
+            Side::Right
+        } else {
+            Side::Left
+        }
+    };
     let mut steps = Vec::with_capacity(n + 1);
     let mut side = first;
     for k in 1..=n {
@@ -213,7 +223,10 @@ mod tests {
         for s in &steps {
             let before = yaw_of(&feet[s.side.index()]);
             let turn = wrap_angle(yaw_of(&s.pose) - yaw_of(&feet[1 - s.side.index()]));
-            assert!(turn.abs() <= p.max_turn_rad + 1e-9, "turn {turn} (from {before})");
+            assert!(
+                turn.abs() <= p.max_turn_rad + 1e-9,
+                "turn {turn} (from {before})"
+            );
             feet[s.side.index()] = s.pose;
         }
         let mid = middle_frame(&feet);

@@ -23,6 +23,6 @@ pub mod stabilizer;
 pub mod walk_plan;
 
 pub use footstep::{Footstep, GaitParams};
-pub use footstep_planner::{plan_footsteps, PlanError};
+pub use footstep_planner::{PlanError, plan_footsteps};
 pub use stabilizer::{Stabilizer, StabilizerParams};
 pub use walk_plan::{SupportPhase, WalkPlan};

@@ -71,7 +71,11 @@ pub struct Stabilizer {
 
 /// A foot's centre of pressure on the floor `z = 0`, world, m, and its load, N; `None` below
 /// `min_load_n`.
-pub fn foot_cop(reading: &Wrench, sensor_pose: &Isometry3<f64>, min_load_n: f64) -> Option<(Vector2<f64>, f64)> {
+pub fn foot_cop(
+    reading: &Wrench,
+    sensor_pose: &Isometry3<f64>,
+    min_load_n: f64,
+) -> Option<(Vector2<f64>, f64)> {
     let w = wrench_to_world(reading, sensor_pose, &Vector3::zeros());
     (w.force.z > min_load_n).then(|| {
         (
@@ -109,15 +113,31 @@ impl Stabilizer {
     }
 
     /// `zmp_ref_m` clamped into foot `i`'s support rectangle (`feet[i]` its planned sole).
-    fn clamp_into(&self, i: usize, foot: &Isometry3<f64>, zmp_ref_m: &Vector2<f64>) -> Vector2<f64> {
-        let local = foot.inverse_transform_point(&Point3::new(zmp_ref_m.x, zmp_ref_m.y, foot.translation.z));
+    fn clamp_into(
+        &self,
+        i: usize,
+        foot: &Isometry3<f64>,
+        zmp_ref_m: &Vector2<f64>,
+    ) -> Vector2<f64> {
+        let local = foot.inverse_transform_point(&Point3::new(
+            zmp_ref_m.x,
+            zmp_ref_m.y,
+            foot.translation.z,
+        ));
         let (x0, x1) = self.params.support_x_m;
         let (y0, y1) = if i == 0 {
             self.params.support_y_left_m
         } else {
-            (-self.params.support_y_left_m.1, -self.params.support_y_left_m.0)
+            (
+                -self.params.support_y_left_m.1,
+                -self.params.support_y_left_m.0,
+            )
         };
-        let p = foot.transform_point(&Point3::new(local.x.clamp(x0, x1), local.y.clamp(y0, y1), 0.0));
+        let p = foot.transform_point(&Point3::new(
+            local.x.clamp(x0, x1),
+            local.y.clamp(y0, y1),
+            0.0,
+        ));
         Vector2::new(p.x, p.y)
     }
 

@@ -50,7 +50,10 @@ impl SupportPhase {
 #[derive(Clone, Copy, Debug)]
 enum Kind {
     /// Double support, the ZMP reference moving from `from` to `to`.
-    Shift { from: Vector2<f64>, to: Vector2<f64> },
+    Shift {
+        from: Vector2<f64>,
+        to: Vector2<f64>,
+    },
     /// Single support on the other foot while footstep `step` swings.
     Swing { step: usize },
     /// Double support, the reference held.
@@ -132,7 +135,16 @@ impl WalkPlan {
             } else {
                 params.double_support_s
             };
-            push(&mut segments, &mut t, d, Kind::Shift { from: zmp, to: target }, now);
+            push(
+                &mut segments,
+                &mut t,
+                d,
+                Kind::Shift {
+                    from: zmp,
+                    to: target,
+                },
+                now,
+            );
             zmp = target;
             push(
                 &mut segments,
@@ -150,11 +162,20 @@ impl WalkPlan {
                 &mut segments,
                 &mut t,
                 params.end_shift_s,
-                Kind::Shift { from: zmp, to: end_zmp },
+                Kind::Shift {
+                    from: zmp,
+                    to: end_zmp,
+                },
                 now,
             );
         }
-        push(&mut segments, &mut t, params.settle_s, Kind::Hold { at: end_zmp }, now);
+        push(
+            &mut segments,
+            &mut t,
+            params.settle_s,
+            Kind::Hold { at: end_zmp },
+            now,
+        );
         Ok(WalkPlan {
             params,
             steps,
@@ -194,7 +215,10 @@ impl WalkPlan {
     fn segment_at(&self, time_s: f64) -> Option<(&Segment, f64)> {
         let i = self.segments.partition_point(|s| s.start_s <= time_s);
         let seg = self.segments.get(i.checked_sub(1)?)?;
-        Some((seg, ((time_s - seg.start_s) / seg.duration_s).clamp(0.0, 1.0)))
+        Some((
+            seg,
+            ((time_s - seg.start_s) / seg.duration_s).clamp(0.0, 1.0),
+        ))
     }
 
     /// The ZMP reference at `time_s`, world, m (the start reference before the plan, the final
@@ -239,7 +263,10 @@ impl WalkPlan {
     /// Both sole poses at `time_s`, `[left, right]`, world.
     pub fn feet(&self, time_s: f64) -> [Isometry3<f64>; 2] {
         let Some((seg, s)) = self.segment_at(time_s) else {
-            return self.segments.first().map_or([Isometry3::identity(); 2], |s| s.feet);
+            return self
+                .segments
+                .first()
+                .map_or([Isometry3::identity(); 2], |s| s.feet);
         };
         let mut feet = seg.feet;
         if let Kind::Swing { step } = seg.kind {
