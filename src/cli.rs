@@ -19,6 +19,8 @@ Examples:
   bt-run trees/examples/hello.yaml --json --trace /tmp/hello.jsonl
   bt-run trees/carry.yaml --object drawer --seed 7 --max-time 120
   bt-run trees/carry.yaml --object garbage_box --plot /tmp/figs
+  bt-run trees/carry.yaml --object drawer --goal 1.6,0      # carry it until its origin is at (1.6, 0)
+  bt-run trees/examples/walk.yaml --json                    # the robot alone walks 2 m and turns
   bt-run trees/decide.yaml --object pc_case --json      # decide only (probes), no execution
   bt-run trees/tumble.yaml --object panel               # tumbling, a YAML-only strategy
   bt-run --list-nodes
@@ -90,6 +92,11 @@ pub struct Args {
     /// Simulation-time cap, s: the tree is halted and the run fails past it.
     #[arg(long, value_name = "SECONDS", default_value_t = 300.0)]
     pub max_time: f64,
+    /// Carry the object so that its frame origin ends at X,Y in the world frame, m (issue 13).
+    /// Sets the tree's blackboard key `goal` (trees/carry.yaml declares it; without --goal it
+    /// is empty and the strategies work at arm's reach). Needs --object.
+    #[arg(long, value_name = "X,Y", allow_hyphen_values = true)]
+    pub goal: Option<String>,
     /// Seed for the simulator's randomness: the sensor noise and biases of --noise.
     #[arg(long, value_name = "N", default_value_t = 0)]
     pub seed: u64,
@@ -240,6 +247,19 @@ pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
         dt_s: hook.tick_period_s(),
         max_time_s: args.max_time,
     };
+    if let Some(goal) = &args.goal {
+        if args.object.is_none() {
+            return bad_input("--goal needs --object: the goal is where the object is carried");
+        }
+        if let Err(e) = haul_behaviors::leaves::execute_strategy::parse_goal(goal) {
+            return bad_input(format!("--goal: {e}"));
+        }
+        if let Err(e) = tree.set_initial("goal", haul_engine::Value::Str(goal.as_str().into())) {
+            return bad_input(format!(
+                "--goal: {e} (declare `goal: \"\"` under the tree's `blackboard:`, as trees/carry.yaml does)"
+            ));
+        }
+    }
     let outcome = run(
         &mut tree,
         world.as_mut(),

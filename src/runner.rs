@@ -93,7 +93,8 @@ pub fn run<C>(
             .map_err(|e| format!("the world failed at t = {next} s: {e}"))?;
         k += 1;
     };
-    let extra = world.report();
+    let mut extra = world.report();
+    add_goal_fields(tree.blackboard(), &mut extra);
     if let Some(w) = trace {
         write_events(tree, w).map_err(|e| format!("cannot write the trace: {e}"))?;
         write_spo_events(&extra, opts.dt_s, w)
@@ -122,6 +123,37 @@ pub fn run<C>(
         blackboard,
         extra,
     })
+}
+
+/// `goal_m` (the blackboard's `goal` as [x, y], null without one) and `goal_error_m` (the
+/// horizontal distance of the object's final frame origin, the world's `object_position_m`,
+/// from it), when the world reports an object.
+fn add_goal_fields(bb: &haul_engine::Blackboard, extra: &mut Map<String, Json>) {
+    let Some(pos) = extra
+        .get("object_position_m")
+        .and_then(|p| p.as_array())
+        .cloned()
+    else {
+        return;
+    };
+    let goal = match bb.get_by_name("goal") {
+        Some(Value::Str(s)) => haul_behaviors::leaves::execute_strategy::parse_goal(s)
+            .ok()
+            .flatten(),
+        _ => None,
+    };
+    match goal {
+        Some(g) => {
+            let x = pos.first().and_then(Json::as_f64).unwrap_or(f64::NAN);
+            let y = pos.get(1).and_then(Json::as_f64).unwrap_or(f64::NAN);
+            extra.insert("goal_m".into(), json!([g.x, g.y]));
+            extra.insert("goal_error_m".into(), json!((x - g.x).hypot(y - g.y)));
+        }
+        None => {
+            extra.insert("goal_m".into(), Json::Null);
+            extra.insert("goal_error_m".into(), Json::Null);
+        }
+    }
 }
 
 /// Writes one `spo` trace line per entry of the world's `spo` summary field (the SPO verdicts

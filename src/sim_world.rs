@@ -396,6 +396,8 @@ impl World<MissionContext> for SimWorld {
         if let (Some(start), Some(now)) = (self.object_start, truth.object) {
             let d = now.pose.translation.vector - start.translation.vector;
             m.insert("object_displacement_m".into(), json!([d.x, d.y, d.z]));
+            let p = now.pose.translation.vector;
+            m.insert("object_position_m".into(), json!([p.x, p.y, p.z]));
             m.insert("object_tilt_deg".into(), json!(now.tilt_rad.to_degrees()));
             m.insert(
                 "object_lift_m".into(),

@@ -5,13 +5,17 @@
 # Run with a MissionContext (behaviors::leaves); the runner reports {strategy}.
 include: [lib/probe.yaml]   # the Probe subtree (decide.yaml runs it alone)
 main_tree: Carry
+blackboard:
+  # Where the object's frame origin should end, "X,Y" in the world (m); empty: no goal, the
+  # strategies work at arm's reach. `bt-run ... --goal X,Y` sets it.
+  goal: ""
 trees:
   Carry:
     sequence:
       name: carry
       children:
         - subtree: {tree: Probe, ports: {strategy: "{strategy}", probe_grasp: "{probe_grasp}"}}
-        - subtree: {tree: Execute, ports: {strategy: "{strategy}", probe_grasp: "{probe_grasp}"}}
+        - subtree: {tree: Execute, ports: {strategy: "{strategy}", probe_grasp: "{probe_grasp}", goal: "{goal}"}}
         - release
 
   # Grasp where the strategy wants (Sec. III-D 2), then execute; a motion error re-grasps and
@@ -33,7 +37,7 @@ trees:
               fallback:
                 name: execute_or_regrasp
                 children:
-                  - execute_strategy: {strategy: "{strategy}", grasp: "{grasp}", failure: "{exec_failure}"}
+                  - execute_strategy: {strategy: "{strategy}", grasp: "{grasp}", failure: "{exec_failure}", goal: "{goal}"}
                   - sequence:
                       name: regrasp_after_motion_error
                       children:

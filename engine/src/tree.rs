@@ -282,6 +282,22 @@ impl<C> Tree<C> {
         &self.bb
     }
 
+    /// Sets the main-tree key `name` before the first tick (a runner's command-line value over
+    /// the file's `blackboard:` initial value). The key must exist in the loaded tree (declared
+    /// under `blackboard:` or used by a port) and `value` must fit its type.
+    pub fn set_initial(&mut self, name: &str, value: Value) -> Result<(), String> {
+        if self.tick_no > 0 {
+            return Err(format!(
+                "blackboard key `{name}` may be set only before the first tick"
+            ));
+        }
+        let slot = self
+            .bb
+            .slot_by_name(name)
+            .ok_or_else(|| format!("the tree has no blackboard key `{name}`"))?;
+        self.bb.store(slot, value)
+    }
+
     /// Path of node `index` (`Main/root/lift[2]`): tree name, then each node's name or type.
     pub fn node_path(&self, index: u32) -> &str {
         self.meta.get(index as usize).map_or("?", |m| &m.path)

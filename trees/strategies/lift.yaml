@@ -16,5 +16,6 @@ motion:
   steps:
     - raise: { dz_m: 0.07, duration_s: 2.0 }                  # >= 5 cm off the floor
     - translate: { by_m: [0.12, 0, 0], duration_s: 3.0 }       # carry >= 0.1 m
+    - walk: { to: goal, duration_s: 30.0 }    # with a goal: walk the rest of the way with it
     - hold: { duration_s: 0.5 }
     - raise: { dz_m: -0.07, duration_s: 2.0 }                 # put it down

@@ -56,7 +56,13 @@ motion:
   cycles: 7
   keep_heading: true
   until_out_of_reach: true
+  # with a goal: cycles until the object is within 0.08 m of it (a cycle moves it 0.02-0.03 m)
+  until_goal: { tolerance_m: 0.08, max_cycles: 40 }
   steps:
+    # with a goal: first step back to the starting stance relative to where the object is
+    # believed to be (the hands hold it where it is), so that the arms never run out of reach;
+    # none is needed before the first cycle, and without a goal the step is left out
+    - walk: { to: stance, duration_s: 6.0 }
     # tip forward onto the front edge
     - rotate: { about: front_bottom_edge, angle_rad: 0.03, duration_s: 0.3 }
     # left front corner: roll onto it (negative about +x lifts the right corner), turn, roll back

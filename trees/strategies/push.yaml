@@ -14,6 +14,10 @@ key_motion:
 grasp: lowest                # Sec. III-D 2 / Fig. 6: pushing is more stable low
 motion:
   cycles: 3                  # 3 x 0.06 m = 0.18 m (issue 4 asks >= 0.15 m)
+  # With a goal: the first cycle pushes 0.06 m at arm's reach, then walks behind the object
+  # pushing it the rest of the way (the hands move with the body, the force held by eq. (29)).
+  until_goal: { tolerance_m: 0.05, max_cycles: 3 }
   steps:
     - translate: { by_m: [0.06, 0, 0], duration_s: 3.0 }
     - hold: { duration_s: 1.0 }
+    - walk: { to: goal, duration_s: 30.0 }

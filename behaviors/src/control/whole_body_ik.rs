@@ -50,8 +50,9 @@ use crate::model::{FrameId, KinematicState, RobotModel};
 /// Rows of level 1: two feet (6 each) and the CoM (x, y).
 const L1_ROWS: usize = 14;
 /// Rows of level 2: two hands (6 each), the chest tilt (2), the waist's and the chest's yaw
-/// from the feet's (1 each), and the waist's tilt (2).
-const L2_ROWS: usize = 18;
+/// from the feet's (1 each), the waist's tilt (2), and the waist's height (1, zero unless
+/// [`WholeBodyIk::set_waist_height`] gave one).
+const L2_ROWS: usize = 19;
 
 /// A 6-D target for one hand's grasp frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -137,6 +138,8 @@ pub struct WholeBodyIk {
     b: DMatrix<f64>,
     dx: DVector<f64>,
     fixed: Vec<bool>,
+    /// Waist height task: target height of the waist above the feet's mean sole height, m.
+    waist_height_m: Option<f64>,
 }
 
 impl WholeBodyIk {
@@ -203,7 +206,27 @@ impl WholeBodyIk {
             b: DMatrix::zeros(L2_ROWS, nv),
             dx: DVector::zeros(nv),
             fixed: vec![false; n],
+            waist_height_m: None,
         })
+    }
+
+    /// Holds the waist `height_m` above the lower sole (level 2, at the posture
+    /// weight per metre), or stops (`None`). The height is otherwise free in the null space of
+    /// the other tasks: walking with both hands held ahead, it sank 0.18-0.2 m over a metre
+    /// (measured on the garbage box and the drawer), bending the knees into the IK's range.
+    pub fn set_waist_height(&mut self, height_m: Option<f64>) {
+        self.waist_height_m = height_m.filter(|h| h.is_finite());
+    }
+
+    /// The waist's height above the lower sole in the current solution, m.
+    pub fn waist_height_m(&self) -> f64 {
+        let root = self
+            .state
+            .frame_position(self.model_root)
+            .unwrap_or_default();
+        let l = self.state.frame_position(self.feet[0]).unwrap_or_default();
+        let r = self.state.frame_position(self.feet[1]).unwrap_or_default();
+        root.z - l.z.min(r.z)
     }
 
     /// Sets the current solution (e.g. from the base estimator and the encoders).
@@ -360,6 +383,22 @@ impl WholeBodyIk {
                 .row_mut(16 + r)
                 .copy_from(&(self.jac.row(3 + r) * wp));
             self.e2[16 + r] = tilt[r].clamp(-ma, ma) * wp;
+        }
+        match self.waist_height_m {
+            Some(h) => {
+                // The lower sole: the stance foot's, while the other swings.
+                let floor = targets.feet[0]
+                    .translation
+                    .z
+                    .min(targets.feet[1].translation.z);
+                let z = self.state.frame_position(root).unwrap_or_default().z;
+                self.j2.row_mut(18).copy_from(&(self.jac.row(2) * wp));
+                self.e2[18] = (floor + h - z).clamp(-ml, ml) * wp;
+            }
+            None => {
+                self.j2.row_mut(18).fill(0.0);
+                self.e2[18] = 0.0;
+            }
         }
         Ok(report)
     }

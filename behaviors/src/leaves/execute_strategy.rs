@@ -32,11 +32,12 @@ use haul_engine::{
 };
 use nalgebra::{Isometry3, Vector3};
 
+use crate::control::gait::footstep_planner::middle_frame;
 use crate::control::motion_error::MotionEvent;
 use crate::leaves::context::MissionContext;
 use crate::leaves::fail;
 use crate::leaves::strategy_cycle::{
-    CyclePlan, CycleRefused, begin_cycle, believed_after_cycle, wrap_angle,
+    CyclePlan, CycleRefused, CycleWalking, begin_cycle, believed_after_cycle, wrap_angle,
 };
 use crate::robot_io::Side;
 use crate::strategy::{HandConvention, MotionPlan, hand_poses};
@@ -64,6 +65,7 @@ pub struct ExecuteStrategy {
     cycles_done_out: Out<i64>,
     heading_in: In<f64>,
     heading_out: Out<f64>,
+    goal: In<Rc<str>>,
     run: Option<Run>,
 }
 
@@ -90,6 +92,8 @@ struct Run {
     /// The cycle running now (1-based) and the number of cycles.
     cycle: usize,
     cycles: usize,
+    /// The goal and the starting stance, for walk steps and `until_goal`.
+    walking: CycleWalking,
 }
 
 /// Whether a reported separation of `side` is one: the detector's force test means something
@@ -99,6 +103,23 @@ fn separation_counts(c: &crate::control::controller::Controller, side: Side) -> 
     let i = side.index();
     let st = c.state();
     !st.holding[i] || st.target_wrench[i].force.norm() > c.config().motion_error.contact_force_n
+}
+
+/// A goal port's value: `""` (no goal) or `"X,Y"` (world, m; `;` separates too, as in
+/// BehaviorTree.CPP's vector strings).
+pub fn parse_goal(text: &str) -> Result<Option<Vector3<f64>>, String> {
+    let t = text.trim();
+    if t.is_empty() {
+        return Ok(None);
+    }
+    let parts: Vec<&str> = t.split([',', ';']).map(str::trim).collect();
+    let nums: Vec<f64> = parts.iter().filter_map(|p| p.parse::<f64>().ok()).collect();
+    if parts.len() != 2 || nums.len() != 2 || !nums.iter().all(|v| v.is_finite()) {
+        return Err(format!(
+            "goal `{text}`: expected \"X,Y\", two finite numbers in metres"
+        ));
+    }
+    Ok(Some(Vector3::new(nums[0], nums[1], 0.0)))
 }
 
 impl ExecuteStrategy {
@@ -137,6 +158,12 @@ impl ExecuteStrategy {
                     "the object's believed heading when the strategy started, rad: written at a start, read on a resume (cycles_done > 0), so that keep_heading takes back the heading lost since the first start, not since the resume",
                 )
                 .with_default_key("strategy_start_heading"),
+                PortSpec::input(
+                    "goal",
+                    PortType::String,
+                    "where the object's frame origin should end: \"X,Y\" in the world, m; empty: no goal (the strategy works at arm's reach: its walk steps are left out and `until_goal` runs the cycles as written)",
+                )
+                .with_default(Value::Str("".into())),
             ],
         }
     }
@@ -151,6 +178,7 @@ impl ExecuteStrategy {
             cycles_done_out: p.output("cycles_done")?,
             heading_in: p.input("start_heading_rad")?,
             heading_out: p.output("start_heading_rad")?,
+            goal: p.input("goal")?,
             failure_out: p.output("failure")?,
             run: None,
         }))
@@ -181,9 +209,30 @@ impl ExecuteStrategy {
             _ => pose0.rotation.euler_angles().2,
         };
         let _ = ctx.write(&self.heading_out, heading0_rad);
+        let goal = parse_goal(&ctx.read(&self.goal).map_err(|e| e.to_string())?)?;
         let m = ctx.user();
-        let CyclePlan { plan, corr } =
-            begin_cycle(m, &strat.motion, heading0_rad, &pair, &conv, t0, true)?;
+        let stance = m
+            .controller
+            .stance()
+            .ok_or_else(|| "the controller has not started".to_string())?;
+        let flat0 = Isometry3::from_parts(
+            nalgebra::Translation3::from(pose0.translation.vector),
+            crate::strategy::trajectory::heading_rotation(&pose0),
+        );
+        let walking = CycleWalking {
+            goal,
+            stance_in_object: flat0.inverse() * middle_frame(&stance),
+        };
+        let CyclePlan { plan, corr } = begin_cycle(
+            m,
+            &strat.motion,
+            heading0_rad,
+            &pair,
+            &conv,
+            t0,
+            true,
+            &walking,
+        )?;
         // Operational direction of eq. (29): against the hands' motion over the strategy's
         // first step, the motion that loads the object first (raise: the weight; translate:
         // friction; rotate about an edge: the tipping moment, whose force at the hands is along
@@ -232,7 +281,10 @@ impl ExecuteStrategy {
             c.set_grip_compensation(s, grip_k);
         }
         let events_seen = c.state().events.len();
-        let cycles = strat.motion.cycles;
+        let cycles = match (strat.motion.until_goal, walking.goal) {
+            (Some(_), Some(_)) => strat.motion.goal_max_cycles,
+            _ => strat.motion.cycles,
+        };
         let first_cycle = done_before.min(cycles - 1) + 1;
         m.record.note(
             t0,
@@ -257,6 +309,7 @@ impl ExecuteStrategy {
             heading0_rad,
             cycle: first_cycle,
             cycles,
+            walking,
         });
         Ok(())
     }
@@ -381,10 +434,51 @@ impl ExecuteStrategy {
             return fail(ctx, "execute_strategy", format!("{name}: {text}"));
         }
         let c = &ctx.user().controller;
-        if now >= run.end_s && c.hand_settled(Side::Left) && c.hand_settled(Side::Right) {
+        if now >= run.end_s
+            && c.hand_settled(Side::Left)
+            && c.hand_settled(Side::Right)
+            && !c.walking()
+        {
             let pose = believed_after_cycle(ctx.user(), &run.plan, &run.corr, &run.pair);
             ctx.user().set_object_pose(pose);
-            if run.cycle < run.cycles {
+            // `until_goal`: arrived, or out of cycles short of the goal.
+            let goal_left = match (run.motion.until_goal, run.walking.goal) {
+                (Some(tol), Some(g)) => {
+                    let d = (g - pose.translation.vector).xy().norm();
+                    Some((d, d <= tol))
+                }
+                _ => None,
+            };
+            if let Some((d, false)) = goal_left
+                && run.cycle >= run.cycles
+            {
+                let name = run.name.clone();
+                let cycles = run.cycles;
+                Self::stop(ctx);
+                self.run = None;
+                let _ = ctx.write(&self.failure_out, Rc::from("goal_not_reached"));
+                return fail(
+                    ctx,
+                    "execute_strategy",
+                    format!(
+                        "{name}: {cycles} cycles done, the object is believed {d:.3} m from the goal"
+                    ),
+                );
+            }
+            let arrived = matches!(goal_left, Some((_, true)));
+            if arrived {
+                let m = ctx.user();
+                m.record.note(
+                    now,
+                    format!(
+                        "execute_strategy: {}: the object is believed within {:.3} m of the goal after cycle {}",
+                        run.name,
+                        goal_left.map_or(0.0, |g| g.0),
+                        run.cycle
+                    ),
+                );
+            }
+            if run.cycle < run.cycles && !arrived {
                 let m = ctx.user();
                 let t0 = now + START_DELAY_S;
                 match begin_cycle(
@@ -395,6 +489,7 @@ impl ExecuteStrategy {
                     &run.conv,
                     t0,
                     false,
+                    &run.walking,
                 ) {
                     Ok(CyclePlan { plan, corr }) => {
                         let off = pose.translation.vector - run.plan.end_pose().translation.vector;

@@ -5,12 +5,15 @@
 use nalgebra::{Isometry3, Vector3};
 
 use crate::control::controller::ControlError;
+use crate::control::gait::footstep_planner::{middle_frame, plan_footsteps, yaw_of};
 use crate::control::pose_reference::PoseReference;
 use crate::leaves::context::MissionContext;
 use crate::leaves::execute_strategy::MAX_ROTATION_PIECE_RAD;
 use crate::object_model::GraspPair;
 use crate::robot_io::Side;
-use crate::strategy::{AxisSpec, HandConvention, MotionPlan, MotionSpec, Step, hand_poses};
+use crate::strategy::{
+    AxisSpec, HandConvention, MotionPlan, MotionSpec, Step, Walk, WalkTarget, hand_poses,
+};
 
 /// One cycle's plan, with the hands' trajectories and the motion watch handed to the controller.
 pub(crate) struct CyclePlan {
@@ -47,9 +50,11 @@ pub(crate) fn begin_cycle(
     conv: &HandConvention,
     t0: f64,
     first: bool,
+    walking: &CycleWalking,
 ) -> Result<CyclePlan, CycleRefused> {
     let pose0 = *m.object.pose();
     let mut steps = motion.steps.clone();
+    resolve_goal(&mut steps, motion, &pose0, walking.goal)?;
     if motion.keep_heading {
         // The heading lost since the strategy started, taken back by the cycle's last turn
         // about the vertical, at most half of it (its reach was planned for that turn).
@@ -63,13 +68,44 @@ pub(crate) fn begin_cycle(
             r.angle_rad -= lost.clamp(-cap, cap);
         }
     }
-    let one = MotionSpec {
+    let mut one = MotionSpec {
         cycles: 1,
         steps,
         ..motion.clone()
     };
-    let plan = MotionPlan::new(&one, &m.object, &pose0, t0)
+    let mut plan = MotionPlan::new(&one, &m.object, &pose0, t0)
         .map_err(|e| CycleRefused::from(e.to_string()))?;
+    // A walk step lasts as long as its footsteps take (its duration_s is the most it may):
+    // planned on the first plan (the poses around the walk do not depend on its length), then
+    // the cycle is planned again with that length.
+    let mut footsteps = Vec::new();
+    if let Some((start, end, w)) = walk_window(t0, &one.steps) {
+        footsteps = walk_footsteps(m, &plan, start, end, &w, walking)?;
+        let gait = m.controller.config().gait;
+        let n = footsteps.len();
+        let needs = if n == 0 {
+            0.0
+        } else {
+            n as f64 * gait.step_s() + gait.start_shift_s + gait.end_shift_s + gait.settle_s
+                - gait.double_support_s
+        };
+        if needs > end - start + 1e-9 {
+            return Err(format!(
+                "walk: {n} footsteps need {needs:.2} s, more than the step's duration_s {:.2} s",
+                end - start
+            )
+            .into());
+        }
+        for s in one.steps.iter_mut() {
+            if let Step::Walk(w) = s {
+                // At least one control period, so that the step stays a step of the plan.
+                w.duration_s = crate::strategy::primitive::Seconds::try_from(needs.max(0.01))
+                    .map_err(CycleRefused::from)?;
+            }
+        }
+        plan = MotionPlan::new(&one, &m.object, &pose0, t0)
+            .map_err(|e| CycleRefused::from(e.to_string()))?;
+    }
     let nominal0 = hand_poses(&pose0, pair, conv);
     // Where the new trajectory starts. The first cycle starts at the hands' commands: the
     // strategy's impedance is built afresh right after, with a zero offset, so the command is
@@ -89,10 +125,24 @@ pub(crate) fn begin_cycle(
     });
     let corr: [Isometry3<f64>; 2] = std::array::from_fn(|i| nominal0[i].inverse() * cmd0[i]);
     let times = sample_times(t0, &one.steps, 1);
+    let walk = walk_window(t0, &one.steps);
+    // A carried walk's displacement is the controller's to apply (it moves the hands'
+    // references with the body): the samples from its end on are sent without it.
+    let carried_by = match walk {
+        Some((start, end, w)) if w.carries() => {
+            plan.sample(end).pose * plan.sample(start).pose.inverse()
+        }
+        _ => Isometry3::identity(),
+    };
     let mut hands: [Vec<(f64, Isometry3<f64>)>; 2] = [Vec::new(), Vec::new()];
     let mut displacement = Vec::with_capacity(times.len());
     for &t in &times {
-        let pose = plan.sample(t).pose;
+        let pose = match walk {
+            Some((_, end, w)) if w.carries() && t >= end - 1e-9 => {
+                carried_by.inverse() * plan.sample(t).pose
+            }
+            _ => plan.sample(t).pose,
+        };
         let hp = hand_poses(&pose, pair, conv);
         for (i, h) in hands.iter_mut().enumerate() {
             h.push((t, hp[i] * corr[i]));
@@ -107,7 +157,137 @@ pub(crate) fn begin_cycle(
         })?;
     c.watch_motion(PoseReference::Samples(displacement))
         .map_err(|e| CycleRefused::from(e.to_string()))?;
+    if let Some((start, _, w)) = walk
+        && !footsteps.is_empty()
+    {
+        m.controller
+            .walk_at(start, footsteps, w.carries())
+            .map_err(|e| CycleRefused::from(format!("walk: {e}")))?;
+    }
     Ok(CyclePlan { plan, corr })
+}
+
+/// What a cycle's walk step needs from the strategy run.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct CycleWalking {
+    /// The mission's goal for the object's frame origin, world, m (only x and y count).
+    pub goal: Option<Vector3<f64>>,
+    /// The feet's middle frame in the object's frame when the strategy started (`to: stance`).
+    pub stance_in_object: Isometry3<f64>,
+}
+
+/// The cycle's walk step, if any: its start and end times and the step.
+fn walk_window(t0: f64, steps: &[Step]) -> Option<(f64, f64, Walk)> {
+    let mut t = t0;
+    for s in steps {
+        let d = s.duration_s();
+        if let Step::Walk(w) = s {
+            return Some((t, t + d, *w));
+        }
+        t += d;
+    }
+    None
+}
+
+/// With a goal: `walk: {to: goal}` becomes the displacement (heading frame) that brings the
+/// object's origin to it, and, under `until_goal`, translations are shortened so that the cycle
+/// does not carry the object past it (along the heading's x, the direction every catalog
+/// strategy moves in).
+fn resolve_goal(
+    steps: &mut Vec<Step>,
+    motion: &MotionSpec,
+    pose0: &Isometry3<f64>,
+    goal: Option<Vector3<f64>>,
+) -> Result<(), CycleRefused> {
+    // Without a goal the strategy works at arm's reach: its walk steps are left out.
+    if goal.is_none() {
+        steps.retain(|s| !matches!(s, Step::Walk(_)));
+    }
+    let heading = crate::strategy::trajectory::heading_rotation(pose0);
+    let to_goal = goal.map(|g| {
+        let mut d = g - pose0.translation.vector;
+        d.z = 0.0;
+        heading.inverse() * d
+    });
+    // The heading-frame translation of the steps before each one, for a walk to the goal.
+    let mut before = Vector3::zeros();
+    for s in steps.iter_mut() {
+        match s {
+            Step::Translate(t) if t.frame == crate::strategy::TranslateFrame::Heading => {
+                before += Vector3::new(t.by_m[0].get(), t.by_m[1].get(), 0.0);
+            }
+            Step::Walk(w) if w.to == Some(WalkTarget::Goal) => {
+                if let Some(d) = to_goal {
+                    let rest = d - before;
+                    w.by_m = [rest.x, rest.y];
+                }
+            }
+            _ => {}
+        }
+    }
+    if let (Some(_), Some(d)) = (motion.until_goal, to_goal) {
+        let forward: f64 = steps
+            .iter()
+            .map(|s| match s {
+                Step::Translate(t) if t.frame == crate::strategy::TranslateFrame::Heading => {
+                    t.by_m[0].get()
+                }
+                _ => 0.0,
+            })
+            .sum();
+        if forward > 1e-9 && d.x < forward {
+            let k = (d.x / forward).max(0.0);
+            for s in steps.iter_mut() {
+                if let Step::Translate(t) = s
+                    && t.frame == crate::strategy::TranslateFrame::Heading
+                {
+                    for v in &mut t.by_m {
+                        *v =
+                            crate::strategy::primitive::Finite::try_from(v.get() * k).unwrap_or(*v);
+                    }
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The footsteps of a cycle's walk from `start` to `end` of `plan`: carried, the feet's middle
+/// frame moves as the object does over the step; to the stance, it goes where the strategy's
+/// starting stance is relative to the object then.
+fn walk_footsteps(
+    m: &MissionContext,
+    plan: &MotionPlan,
+    start: f64,
+    end: f64,
+    w: &Walk,
+    walking: &CycleWalking,
+) -> Result<Vec<crate::control::gait::Footstep>, CycleRefused> {
+    let c = &m.controller;
+    let feet = c
+        .stance()
+        .ok_or("the controller has not started".to_string())?;
+    let mid = middle_frame(&feet);
+    let goal = if w.carries() {
+        let moved = plan.sample(end).pose * plan.sample(start).pose.inverse();
+        moved * mid
+    } else {
+        let object = plan.sample(start).pose;
+        let flat = Isometry3::from_parts(
+            nalgebra::Translation3::from(object.translation.vector),
+            crate::strategy::trajectory::heading_rotation(&object),
+        );
+        flat * walking.stance_in_object
+    };
+    let gait = c.config().gait;
+    plan_footsteps(
+        &feet,
+        goal.translation.x,
+        goal.translation.y,
+        yaw_of(&goal),
+        &gait,
+    )
+    .map_err(|e| CycleRefused::from(format!("walk: {e}")))
 }
 
 /// `a` wrapped into (−π, π], rad.

@@ -5,6 +5,7 @@
 //!   cycles: 3                      # the step list is repeated this many times
 //!   keep_heading: false            # true: each cycle's last vertical turn corrects the heading
 //!   until_out_of_reach: false      # true: cycles is a maximum, stop when the arms reach no more
+//!   until_goal: {tolerance_m: 0.05, max_cycles: 40}  # with a goal: repeat until there
 //!   steps:
 //!     - translate: { by_m: [0.06, 0, 0], frame: heading, duration_s: 3.0 }
 //!     - rotate: { about: front_bottom_edge, angle_rad: 1.5708, duration_s: 4.0 }
@@ -25,6 +26,10 @@
 //!   (positive pitch β).
 //! * `raise`: move along world +z by `dz_m` (negative lowers).
 //! * `hold`: keep the pose for `duration_s` (e.g. while the robot steps).
+//! * `walk`: the robot walks. `by_m: [x, y]` (heading frame) or `to: goal` carries the object
+//!   along (held off the floor: a lift); `to: stance` steps without it, back to the stance the
+//!   strategy started from relative to where the object is (between push or pivot cycles).
+//!   The gait's footsteps must fit in `duration_s`; at most one walk per cycle.
 //!
 //! Every step lasts `duration_s` > 0 and follows a minimum-jerk time profile (see
 //! [`crate::strategy::trajectory`]).
@@ -255,6 +260,71 @@ pub struct Hold {
     pub duration_s: Seconds,
 }
 
+/// Where a `walk` step goes when it names no displacement.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WalkTarget {
+    /// Carry the object so that its frame origin ends at the mission's goal (`execute_strategy`'s
+    /// `goal` port).
+    Goal,
+    /// Step, without the object, back to the stance the strategy started from relative to the
+    /// object (its pose at the step's start): after a push or pivot cycle has moved it.
+    Stance,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawWalk {
+    #[serde(default)]
+    by_m: Option<[Finite; 2]>,
+    #[serde(default)]
+    to: Option<WalkTarget>,
+    duration_s: Seconds,
+}
+
+/// A walking step: the robot walks (issue 13). With `by_m` or `to: goal` it carries the object
+/// along (the hands' references move with the body, the object translates with it); with
+/// `to: stance` it steps alone while the hands hold the object where it is.
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
+#[serde(try_from = "RawWalk")]
+pub struct Walk {
+    /// Displacement, m, in the object's heading frame (x along the object's x, horizontal);
+    /// zero until resolved for `to: goal` or `to: stance`.
+    pub by_m: [f64; 2],
+    /// The target, when not a fixed displacement.
+    pub to: Option<WalkTarget>,
+    /// The time the step may take, s: the gait's plan must fit in it.
+    pub duration_s: Seconds,
+}
+
+impl Walk {
+    /// Whether the object goes along (everything but `to: stance`).
+    pub fn carries(&self) -> bool {
+        self.to != Some(WalkTarget::Stance)
+    }
+}
+
+impl TryFrom<RawWalk> for Walk {
+    type Error = String;
+    fn try_from(r: RawWalk) -> Result<Walk, String> {
+        match (r.by_m, r.to) {
+            (Some(b), None) => Ok(Walk {
+                by_m: [b[0].get(), b[1].get()],
+                to: None,
+                duration_s: r.duration_s,
+            }),
+            (None, Some(t)) => Ok(Walk {
+                by_m: [0.0, 0.0],
+                to: Some(t),
+                duration_s: r.duration_s,
+            }),
+            _ => Err(
+                "a walk step needs exactly one of `by_m: [x, y]` and `to: goal | stance`".into(),
+            ),
+        }
+    }
+}
+
 /// One primitive of an object motion.
 #[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -267,6 +337,8 @@ pub enum Step {
     Raise(Raise),
     /// Hold still.
     Hold(Hold),
+    /// Walk (issue 13).
+    Walk(Walk),
 }
 
 impl Step {
@@ -277,6 +349,7 @@ impl Step {
             Step::Rotate(r) => r.duration_s.get(),
             Step::Raise(r) => r.duration_s.get(),
             Step::Hold(h) => h.duration_s.get(),
+            Step::Walk(w) => w.duration_s.get(),
         }
     }
 }
@@ -289,8 +362,21 @@ struct RawMotion {
     keep_heading: bool,
     #[serde(default)]
     until_out_of_reach: bool,
+    #[serde(default)]
+    until_goal: Option<UntilGoal>,
     #[serde(with = "serde_yaml::with::singleton_map_recursive")]
     steps: Vec<Step>,
+}
+
+/// `until_goal:` of a motion.
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UntilGoal {
+    /// Horizontal distance of the object's frame origin from the goal at which it has arrived, m.
+    pub tolerance_m: Finite,
+    /// Most cycles with a goal (default: `cycles`).
+    #[serde(default)]
+    pub max_cycles: Option<usize>,
 }
 
 /// The object motion r(t) of a strategy: `steps` repeated `cycles` times.
@@ -312,6 +398,15 @@ pub struct MotionSpec {
     /// did would step there. The first cycle must be reachable. Default false (an unreachable
     /// cycle is a refusal).
     pub until_out_of_reach: bool,
+    /// `until_goal: {tolerance_m}`: with a goal given to `execute_strategy`, `cycles` is a
+    /// maximum: cycles repeat until the object's believed frame origin is within `tolerance_m`
+    /// of the goal, and each cycle's translations are shortened so as not to pass it (the
+    /// strategy fails with `goal_not_reached` if the cycles run out first). Without a goal the
+    /// cycles run as written. Default: none.
+    pub until_goal: Option<f64>,
+    /// With a goal and `until_goal`, the most cycles (`until_goal: {max_cycles}`, default
+    /// `cycles`).
+    pub goal_max_cycles: usize,
 }
 
 impl TryFrom<RawMotion> for MotionSpec {
@@ -323,11 +418,35 @@ impl TryFrom<RawMotion> for MotionSpec {
         if r.steps.is_empty() {
             return Err("motion needs at least one step".into());
         }
+        if r.steps
+            .iter()
+            .filter(|s| matches!(s, Step::Walk(_)))
+            .count()
+            > 1
+        {
+            return Err("a cycle may hold at most one walk step".into());
+        }
+        let goal_max_cycles = r.until_goal.and_then(|u| u.max_cycles).unwrap_or(r.cycles);
+        if goal_max_cycles == 0 {
+            return Err("until_goal max_cycles must be at least 1".into());
+        }
+        let until_goal = match r.until_goal {
+            Some(u) if u.tolerance_m.get() > 0.0 => Some(u.tolerance_m.get()),
+            Some(u) => {
+                return Err(format!(
+                    "until_goal tolerance_m {} must be positive",
+                    u.tolerance_m.get()
+                ));
+            }
+            None => None,
+        };
         Ok(MotionSpec {
             cycles: r.cycles,
             steps: r.steps,
             keep_heading: r.keep_heading,
             until_out_of_reach: r.until_out_of_reach,
+            until_goal,
+            goal_max_cycles,
         })
     }
 }

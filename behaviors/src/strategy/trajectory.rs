@@ -178,6 +178,12 @@ impl MotionPlan {
                     }
                     Step::Raise(r) => Kind::Translate(Vector3::new(0.0, 0.0, r.dz_m.get())),
                     Step::Hold(_) => Kind::Hold,
+                    // A carried walk moves the object with the robot; a walk to the stance
+                    // leaves it where it is.
+                    Step::Walk(w) if w.carries() => Kind::Translate(
+                        heading_rotation(&pose) * Vector3::new(w.by_m[0], w.by_m[1], 0.0),
+                    ),
+                    Step::Walk(_) => Kind::Hold,
                     Step::Rotate(r) => {
                         let (p_obj, edge_dir) = feature_in_object(object, r.about);
                         let axis_world = match (r.axis, edge_dir) {

@@ -190,6 +190,8 @@ pub struct Controller {
     stabilizer: Stabilizer,
     /// Footsteps of the walks already over.
     steps_before_walk: usize,
+    /// What carried walks have moved the hands' references by so far, world.
+    carried: Isometry3<f64>,
 }
 
 /// Frame ids resolved once.
@@ -251,6 +253,7 @@ impl Controller {
             carry_from: None,
             stabilizer,
             steps_before_walk: 0,
+            carried: Isometry3::identity(),
             model,
         })
     }

@@ -346,6 +346,11 @@ impl Controller {
         if let Some((det, target)) = &mut self.detector {
             det.set_holding(self.state.holding);
             let displacement = target.at(t).unwrap_or_else(Isometry3::identity);
+            // A carried walk moves the object with the hands (`walking.rs`).
+            let displacement = match (&self.carry_from, &self.walk) {
+                (Some(from), Some(plan)) => plan.carried_frame(t) * from.inverse() * displacement,
+                _ => displacement,
+            };
             let forces = [
                 self.state.hand_wrench[0].force,
                 self.state.hand_wrench[1].force,

@@ -1,14 +1,14 @@
 //! Walking requests of [`Controller`] (issue 13): a footstep plan, or a goal for the feet's
 //! middle frame that the footstep planner turns into one, and hands that move with the body.
 //!
-//! While a walk carries the hands, every hand reference is moved with the feet's middle frame
-//! `M(t)` (the planned soles' midpoint and mean yaw, at the floor's height): the reference a
-//! leaf set, `ξ_ref(t)`, becomes `M(t) M(t₀)⁻¹ ξ_ref(t)`. The middle frame moves only while a
-//! foot swings (by half its stride) and rests in double support, so an object held in both
-//! hands travels with the body without the CoM's side-to-side sway. When the walk is over the
-//! transform is folded into the references, which are in the world again.
+//! While a walk carries the hands, every hand reference is moved with the walk's carried frame
+//! `M(t)` ([`WalkPlan::carried_frame`]: the feet's middle frame moving from the walk's start to
+//! its end at the CoM's steady pace): the reference a leaf set, `ξ_ref(t)`, becomes
+//! `M(t) M(t₀)⁻¹ ξ_ref(t)`, and so does the motion-error detector's expected displacement. An
+//! object held in both hands travels with the body without the CoM's side-to-side sway. When
+//! the walk is over the transform is folded into the references, which are in the world again.
 
-use nalgebra::{Isometry3, Translation3};
+use nalgebra::Isometry3;
 
 use super::{ControlError, Controller, Running};
 use crate::control::gait::footstep_planner::{middle_frame, plan_footsteps};
@@ -19,6 +19,23 @@ impl Controller {
     /// with `carry_hands` the hand references move with the body (module doc). Refused while
     /// another walk is under way or before the first sensor frame.
     pub fn walk(&mut self, steps: Vec<Footstep>, carry_hands: bool) -> Result<(), ControlError> {
+        self.walk_at(self.state.time_s, steps, carry_hands)
+    }
+
+    /// As [`Controller::walk`], starting at sim time `start_s` (not before now): a walk planned
+    /// ahead, which preview control sees coming through its window.
+    pub fn walk_at(
+        &mut self,
+        start_s: f64,
+        steps: Vec<Footstep>,
+        carry_hands: bool,
+    ) -> Result<(), ControlError> {
+        if !(start_s.is_finite() && start_s >= self.state.time_s) {
+            return Err(ControlError::BadRequest(format!(
+                "walk start {start_s} s is not a finite time from now ({} s) on",
+                self.state.time_s
+            )));
+        }
         let Some(run) = &self.running else {
             return Err(ControlError::NotStarted);
         };
@@ -38,7 +55,7 @@ impl Controller {
             }
         }
         let plan = WalkPlan::new(
-            self.state.time_s,
+            start_s,
             run.feet,
             run.zmp_ref_m,
             self.config.zmp_offset_m,
@@ -48,6 +65,11 @@ impl Controller {
         .map_err(ControlError::BadRequest)?;
         self.carry_from = carry_hands.then(|| middle_frame(&run.feet));
         self.walk = Some(plan);
+        if let Some(run) = self.running.as_mut() {
+            // The waist keeps its height over the walk (see `WholeBodyIk::set_waist_height`).
+            let h = run.ik.waist_height_m();
+            run.ik.set_waist_height(Some(h));
+        }
         self.state.walking = true;
         Ok(())
     }
@@ -74,7 +96,13 @@ impl Controller {
         Ok(n)
     }
 
-    /// Whether a walk is under way.
+    /// The product of every carry transform folded in so far (what carried walks have moved
+    /// the hands' references by, world), identity if none.
+    pub fn carried(&self) -> Isometry3<f64> {
+        self.carried
+    }
+
+    /// Whether a walk is under way (or planned to start).
     pub fn walking(&self) -> bool {
         self.walk.is_some()
     }
@@ -100,11 +128,7 @@ impl Controller {
     /// walk carries them).
     pub(super) fn carry_transform(&self, time_s: f64) -> Option<Isometry3<f64>> {
         let (from, plan) = (self.carry_from.as_ref()?, self.walk.as_ref()?);
-        let mut now = middle_frame(&plan.feet(time_s));
-        // The swing foot's lift raises the midpoint; the hands must not bob with it.
-        now.translation =
-            Translation3::new(now.translation.x, now.translation.y, from.translation.z);
-        Some(now * from.inverse())
+        Some(plan.carried_frame(time_s) * from.inverse())
     }
 
     /// Hand `i`'s reference at `time_s`, world (carried along by a walk that carries it).
@@ -143,9 +167,14 @@ impl Controller {
             for h in &mut self.hands {
                 *h = h.transformed(&c);
             }
+            if let Some((_, target)) = &mut self.detector {
+                *target = target.transformed(&c);
+            }
+            self.carried = c * self.carried;
         }
         self.walk = None;
         self.carry_from = None;
+        run.ik.set_waist_height(None);
         self.state.walking = false;
         self.state.steps = self.steps_before_walk;
     }

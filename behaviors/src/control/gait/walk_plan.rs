@@ -18,6 +18,7 @@
 use nalgebra::{Isometry3, Point3, Vector2};
 
 use crate::control::gait::footstep::{Footstep, GaitParams};
+use crate::control::gait::footstep_planner::middle_frame;
 use crate::control::pose_reference::{interpolate, min_jerk};
 use crate::robot_io::Side;
 
@@ -89,6 +90,30 @@ pub fn foot_zmp_point(foot: &Isometry3<f64>, side: Side, params: &GaitParams) ->
     };
     let p = foot.transform_point(&Point3::new(off.x, y, 0.0));
     Vector2::new(p.x, p.y)
+}
+
+/// Progress in [0, 1] from `t_a` to `t_b` at `t`: constant velocity with half-cosine blends of
+/// `blend_s` at both ends (capped at half the span). The velocity `(1 − cos(π u / B)) / 2 · v`
+/// integrates to `(u − B sin(π u / B) / π) / 2 · v` over a blend, so the whole span covers
+/// `(T − B) v`, and `v = 1 / (T − B)`.
+pub fn ramp_progress(t: f64, t_a: f64, t_b: f64, blend_s: f64) -> f64 {
+    let span = t_b - t_a;
+    if span <= 0.0 {
+        return if t >= t_b { 1.0 } else { 0.0 };
+    }
+    let b = blend_s.clamp(1e-9, 0.5 * span);
+    let v = 1.0 / (span - b);
+    let blend =
+        |u: f64| 0.5 * (u - b * (std::f64::consts::PI * u / b).sin() / std::f64::consts::PI);
+    let u = (t - t_a).clamp(0.0, span);
+    let area = if u <= b {
+        blend(u)
+    } else if u <= span - b {
+        0.5 * b + (u - b)
+    } else {
+        0.5 * b + (span - 2.0 * b) + (0.5 * b - blend(span - u))
+    };
+    (area * v).clamp(0.0, 1.0)
 }
 
 fn other(s: Side) -> Side {
@@ -301,6 +326,34 @@ impl WalkPlan {
             .count()
     }
 
+    /// The frame a carried load moves with at `time_s`: the feet's middle frame moving from
+    /// where the walk starts to where it ends (translation interpolated, yaw slerped) along a
+    /// progress that is linear in time from the end of the first weight shift to the last
+    /// landing, with half-cosine velocity blends of one step's duration at both ends. It
+    /// follows the CoM's steady progress (preview control moves the CoM at the stride's average
+    /// speed), not the feet's stop-and-go middle, which jumps half a stride at each swing.
+    pub fn carried_frame(&self, time_s: f64) -> Isometry3<f64> {
+        let first = self
+            .segments
+            .first()
+            .map_or([Isometry3::identity(); 2], |s| s.feet);
+        let from = middle_frame(&first);
+        let to = middle_frame(&self.final_feet());
+        let swings: Vec<&Segment> = self
+            .segments
+            .iter()
+            .filter(|s| matches!(s.kind, Kind::Swing { .. }))
+            .collect();
+        let (Some(a), Some(b)) = (swings.first(), swings.last()) else {
+            return from;
+        };
+        let (t_a, t_b) = (a.start_s, b.start_s + b.duration_s);
+        let p = ramp_progress(time_s, t_a, t_b, self.params.step_s());
+        let mut m = interpolate(&from, &to, p);
+        m.translation.vector.z = from.translation.z;
+        m
+    }
+
     /// Whether the plan is over at `time_s`.
     pub fn done(&self, time_s: f64) -> bool {
         time_s >= self.end_s
@@ -348,6 +401,27 @@ mod tests {
         assert!((feet[1].translation.x - 0.4).abs() < 1e-12);
         assert!((plan.zmp_m(end) - Vector2::new(0.4, 0.0)).norm() < 1e-12);
         assert_eq!(plan.phase(end), SupportPhase::Double);
+    }
+
+    #[test]
+    fn the_ramp_starts_and_ends_at_rest_and_is_symmetric() {
+        let p = |t| ramp_progress(t, 1.0, 5.0, 1.0);
+        assert_eq!(p(0.5), 0.0);
+        assert_eq!(p(6.0), 1.0);
+        assert!((p(3.0) - 0.5).abs() < 1e-12);
+        assert!((p(1.0 + 1e-4) - 0.0).abs() < 1e-9);
+        // Constant velocity 1 / (T - B) = 1/3 per second in the middle.
+        assert!(((p(3.1) - p(2.9)) / 0.2 - 1.0 / 3.0).abs() < 1e-9);
+        // Continuous at the blend ends.
+        assert!((p(2.0 - 1e-9) - p(2.0 + 1e-9)).abs() < 1e-8);
+    }
+
+    #[test]
+    fn the_carried_frame_goes_from_the_start_to_the_end_stance() {
+        let plan = plan();
+        assert!(plan.carried_frame(0.0).translation.vector.norm() < 1e-12);
+        let end = plan.carried_frame(plan.end_s());
+        assert!((end.translation.vector - nalgebra::Vector3::new(0.4, 0.0, 0.0)).norm() < 1e-12);
     }
 
     #[test]
