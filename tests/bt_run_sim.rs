@@ -5,12 +5,15 @@ mod common;
 use common::{bt_run, summary};
 
 #[test]
-fn a_robot_tree_without_an_object_is_bad_input_naming_the_leaves() {
-    let o = bt_run(&["trees/carry.yaml"]);
-    assert_eq!(o.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert!(err.contains("carry.yaml:"), "located: {err}");
-    assert!(err.contains("reach"), "names the unknown robot leaf: {err}");
+fn a_robot_tree_without_an_object_runs_in_an_empty_world_and_says_it_needs_one() {
+    // Robot trees run against the simulator without --object (issue 13: the robot alone walks);
+    // a mission that needs an object fails at its first object leaf, saying so.
+    let o = bt_run(&["trees/carry.yaml", "--json"]);
+    assert_eq!(o.status.code(), Some(1));
+    let s = summary(&o);
+    let notes = s["notes"].to_string();
+    assert!(notes.contains("no object in this world"), "{s}");
+    assert!(notes.contains("--object"), "{s}");
 }
 
 #[test]

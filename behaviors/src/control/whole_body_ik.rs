@@ -50,9 +50,10 @@ use crate::model::{FrameId, KinematicState, RobotModel};
 /// Rows of level 1: two feet (6 each) and the CoM (x, y).
 const L1_ROWS: usize = 14;
 /// Rows of level 2: two hands (6 each), the chest tilt (2), the waist's and the chest's yaw
-/// from the feet's (1 each), the waist's tilt (2), and the waist's height (1, zero unless
-/// [`WholeBodyIk::set_waist_height`] gave one).
-const L2_ROWS: usize = 19;
+/// from the feet's (1 each), and the waist's tilt (2); one more, the waist's height, while
+/// [`WholeBodyIk::set_waist_height`] holds one (the buffers are resized then, so that without
+/// it the solve is the 18-row one, bit for bit).
+const L2_ROWS: usize = 18;
 
 /// A 6-D target for one hand's grasp frame.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -216,6 +217,17 @@ impl WholeBodyIk {
     /// (measured on the garbage box and the drawer), bending the knees into the IK's range.
     pub fn set_waist_height(&mut self, height_m: Option<f64>) {
         self.waist_height_m = height_m.filter(|h| h.is_finite());
+        let rows = L2_ROWS + usize::from(self.waist_height_m.is_some());
+        if self.e2.len() != rows {
+            let nv = self.dx.len();
+            self.j2 = DMatrix::zeros(rows, nv);
+            self.e2 = DVector::zeros(rows);
+            self.a2 = DMatrix::zeros(rows, nv);
+            self.y1 = DMatrix::zeros(L1_ROWS, rows);
+            self.m21 = DMatrix::zeros(rows, L1_ROWS);
+            self.g2 = DMatrix::zeros(rows, rows);
+            self.b = DMatrix::zeros(rows, nv);
+        }
     }
 
     /// The waist's height above the lower sole in the current solution, m.
@@ -384,21 +396,15 @@ impl WholeBodyIk {
                 .copy_from(&(self.jac.row(3 + r) * wp));
             self.e2[16 + r] = tilt[r].clamp(-ma, ma) * wp;
         }
-        match self.waist_height_m {
-            Some(h) => {
-                // The lower sole: the stance foot's, while the other swings.
-                let floor = targets.feet[0]
-                    .translation
-                    .z
-                    .min(targets.feet[1].translation.z);
-                let z = self.state.frame_position(root).unwrap_or_default().z;
-                self.j2.row_mut(18).copy_from(&(self.jac.row(2) * wp));
-                self.e2[18] = (floor + h - z).clamp(-ml, ml) * wp;
-            }
-            None => {
-                self.j2.row_mut(18).fill(0.0);
-                self.e2[18] = 0.0;
-            }
+        if let Some(h) = self.waist_height_m {
+            // The lower sole: the stance foot's, while the other swings.
+            let floor = targets.feet[0]
+                .translation
+                .z
+                .min(targets.feet[1].translation.z);
+            let z = self.state.frame_position(root).unwrap_or_default().z;
+            self.j2.row_mut(L2_ROWS).copy_from(&(self.jac.row(2) * wp));
+            self.e2[L2_ROWS] = (floor + h - z).clamp(-ml, ml) * wp;
         }
         Ok(report)
     }
@@ -445,7 +451,7 @@ impl WholeBodyIk {
         let r2 = &self.e2 - &self.j2 * &fixed_dx - &self.a2 * &dx1;
         let l2 = self.config.damping_level2;
         self.g2.gemm(1.0, &self.b, &self.b.transpose(), 0.0);
-        for k in 0..L2_ROWS {
+        for k in 0..self.e2.len() {
             self.g2[(k, k)] += l2 * l2;
         }
         let g2 = Cholesky::new(self.g2.clone()).ok_or_else(|| IkError::BadInput {

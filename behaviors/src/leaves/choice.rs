@@ -92,6 +92,9 @@ pub fn select_grasp_point(p: &PortIndex<'_>) -> Result<SyncLeaf, String> {
         };
         let m = ctx.user();
         let picked = match m.strategies.get(&name) {
+            _ if m.object.boxes().is_empty() => Err(
+                "there is no object in this world (bt-run runs a robot tree without --object in an empty world; pass --object NAME)".to_string(),
+            ),
             None => Err(format!("unknown strategy `{name}`")),
             Some(s) => select_grasp(&m.object, &s.grasp)
                 .map(|g| g.name.clone())

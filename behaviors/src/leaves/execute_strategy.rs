@@ -223,7 +223,11 @@ impl ExecuteStrategy {
             goal,
             stance_in_object: flat0.inverse() * middle_frame(&stance),
         };
-        let CyclePlan { plan, corr } = begin_cycle(
+        let CyclePlan {
+            plan,
+            corr,
+            first_step_end_s,
+        } = begin_cycle(
             m,
             &strat.motion,
             heading0_rad,
@@ -238,7 +242,7 @@ impl ExecuteStrategy {
         // friction; rotate about an edge: the tipping moment, whose force at the hands is along
         // their arc, forward and up); the force on the robot (robot_io sign) opposes it. A
         // first step that does not move the hands falls back on the net motion, then on up.
-        let first_end = t0 + strat.motion.steps.first().map_or(0.0, |s| s.duration_s());
+        let first_end = first_step_end_s;
         let mean_hands = |pose: &Isometry3<f64>| {
             let hp = hand_poses(pose, &pair, &conv);
             0.5 * (hp[0].translation.vector + hp[1].translation.vector)
@@ -491,7 +495,7 @@ impl ExecuteStrategy {
                     false,
                     &run.walking,
                 ) {
-                    Ok(CyclePlan { plan, corr }) => {
+                    Ok(CyclePlan { plan, corr, .. }) => {
                         let off = pose.translation.vector - run.plan.end_pose().translation.vector;
                         let dyaw = (pose.rotation * run.plan.end_pose().rotation.inverse())
                             .euler_angles()

@@ -21,6 +21,9 @@ pub(crate) struct CyclePlan {
     pub plan: MotionPlan,
     /// Fixed offsets of the hands' references from the calculator's hand poses.
     pub corr: [Isometry3<f64>; 2],
+    /// End time of the cycle's first step that moves the object or holds it (walk steps
+    /// skipped), s: the motion that loads the object first.
+    pub first_step_end_s: f64,
 }
 
 /// Why a cycle could not start.
@@ -164,7 +167,20 @@ pub(crate) fn begin_cycle(
             .walk_at(start, footsteps, w.carries())
             .map_err(|e| CycleRefused::from(format!("walk: {e}")))?;
     }
-    Ok(CyclePlan { plan, corr })
+    let mut t = t0;
+    let mut first_step_end_s = t0;
+    for st in &one.steps {
+        t += st.duration_s();
+        if !matches!(st, Step::Walk(_)) {
+            first_step_end_s = t;
+            break;
+        }
+    }
+    Ok(CyclePlan {
+        plan,
+        corr,
+        first_step_end_s,
+    })
 }
 
 /// What a cycle's walk step needs from the strategy run.

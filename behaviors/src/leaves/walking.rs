@@ -20,7 +20,7 @@ use crate::leaves::fail;
 use crate::robot_io::Side;
 
 /// Frames a `walk_to` goal may be given in.
-const FRAMES: &[&str] = &["world", "robot", "object"];
+const FRAMES: &[&str] = &["world", "robot", "object", "grasp"];
 
 /// `walk_to`: walks the feet's middle frame to a goal pose.
 pub struct WalkTo {
@@ -28,6 +28,7 @@ pub struct WalkTo {
     y: In<f64>,
     yaw: In<f64>,
     frame: In<Rc<str>>,
+    grasp: In<Rc<str>>,
     carry: In<bool>,
 }
 
@@ -36,7 +37,7 @@ impl WalkTo {
     pub fn spec() -> LeafSpec {
         LeafSpec {
             name: "walk_to",
-            doc: "Walks so that the middle frame of the feet (halfway between the soles, facing their mean yaw) ends at (x_m, y_m) facing yaw_rad, in the world, relative to where the robot stands now (`robot`: x forward, y left), or relative to the object's believed frame (`object`). Footsteps are planned within the gait's stride, side and turn limits; success when the robot stands still at the goal, at once if it already stands there. With carry: true the hands' references move with the body (a held object is carried, a pushed one is pushed along).",
+            doc: "Walks so that the middle frame of the feet (halfway between the soles, facing their mean yaw) ends at (x_m, y_m) facing yaw_rad, in the world, relative to where the robot stands now (`robot`: x forward, y left), relative to the object's believed frame (`object`), or relative to a grasp pair (`grasp`: origin on the floor under the midpoint of its two points, axes the object's heading), e.g. the probing stance `{frame: grasp, grasp: \"{probe_grasp}\", x_m: -0.34}`. Footsteps are planned within the gait's stride, side and turn limits; success when the robot stands still at the goal, at once if it already stands there. With carry: true the hands' references move with the body (a held object is carried, a pushed one is pushed along).",
             kind: LeafKind::Action,
             ports: vec![
                 PortSpec::input(
@@ -76,6 +77,7 @@ impl WalkTo {
             y: p.input("y_m")?,
             yaw: p.input("yaw_rad")?,
             frame: p.input("frame")?,
+            grasp: p.input("grasp")?,
             carry: p.input("carry")?,
         }))
     }
@@ -90,6 +92,7 @@ impl WalkTo {
         let yaw = ctx.read(&self.yaw).map_err(r)?;
         let frame = ctx.read(&self.frame).map_err(r)?;
         let carry = ctx.read(&self.carry).map_err(r)?;
+        let grasp = ctx.read(&self.grasp).map_err(r)?;
         let local = flat_pose(x, y, yaw);
         let m = ctx.user();
         let base = match &*frame {
@@ -101,9 +104,21 @@ impl WalkTo {
                     .ok_or("the controller has not started")?;
                 middle_frame(&feet)
             }
-            _ => {
+            "object" => {
                 let p = m.object.pose();
                 flat_pose(p.translation.x, p.translation.y, yaw_of(p))
+            }
+            _ => {
+                let pair = m.object.grasp_pair(&grasp).ok_or_else(|| {
+                    format!("object `{}` has no grasp pair `{grasp}`", m.object.name())
+                })?;
+                let p = m.object.pose();
+                let mid = nalgebra::Point3::from(
+                    (nalgebra::Vector3::from(pair.left) + nalgebra::Vector3::from(pair.right))
+                        * 0.5,
+                );
+                let w = p * mid;
+                flat_pose(w.x, w.y, yaw_of(p))
             }
         };
         Ok((base * local, carry))

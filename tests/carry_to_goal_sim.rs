@@ -1,0 +1,54 @@
+//! Issue 13, "The catalog": objects carried to a goal 1.1 m beyond where they start, by the
+//! strategy the probes decide, with steps: lift (carry while walking), push (walk behind the
+//! object pushing it). One object per strategy here; `scripts/carry_catalog.sh` runs the whole
+//! catalog for the README's table.
+//!
+//! Tolerances are the issue's: at least 1.0 m carried, the object's frame origin within 0.05 m
+//! of the goal (ground truth), no fall. The goal lies 1.1 m ahead so that both hold at once
+//! (within 0.05 m of a goal 1.1 m away is at least 1.05 m).
+
+mod common;
+
+use serde_json::Value;
+
+/// The catalog object's starting x, m (its kinematic pose in `objects/NAME.yaml`).
+fn start_x(object: &str) -> f64 {
+    let text = std::fs::read_to_string(common::root().join(format!("objects/{object}.yaml")))
+        .expect("object file");
+    let doc: serde_yaml::Value = serde_yaml::from_str(&text).expect("yaml");
+    doc["kinematic"]["pose"]["xyz"][0].as_f64().expect("pose x")
+}
+
+fn carried_to_goal(object: &str, strategy: &str) -> Value {
+    let goal_x = ((start_x(object) + 1.1) * 1000.0).round() / 1000.0;
+    let goal = format!("{goal_x:.3},0");
+    let s = common::bt_run_summary(&[
+        "trees/carry.yaml",
+        "--object",
+        object,
+        "--goal",
+        &goal,
+        "--json",
+    ]);
+    assert_eq!(s["strategy"], strategy, "{object}: {s}");
+    assert_eq!(s["status"], "success", "{object}: {s}");
+    assert_eq!(s["fell"], false, "{object}: {s}");
+    assert_eq!(s["goal_m"][0].as_f64(), Some(goal_x), "{s}");
+    let err = s["goal_error_m"].as_f64().expect("goal_error_m");
+    assert!(err <= 0.05, "{object}: {err} m from the goal: {s}");
+    let dx = s["object_displacement_m"][0].as_f64().unwrap();
+    assert!(dx >= 1.0, "{object}: carried {dx} m: {s}");
+    assert!(s["steps"].as_u64().unwrap() > 0, "{object}: no step: {s}");
+    s
+}
+
+#[test]
+fn the_garbage_box_is_lifted_and_carried_over_a_metre_to_its_goal() {
+    let s = carried_to_goal("garbage_box", "lift");
+    assert!(s["object_max_lift_m"].as_f64().unwrap() >= 0.05, "{s}");
+}
+
+#[test]
+fn the_drawer_is_pushed_over_a_metre_to_its_goal_walking_behind_it() {
+    carried_to_goal("drawer", "push");
+}
