@@ -62,7 +62,7 @@ fn main() -> ExitCode {
         "{{\"x_m\": {:.4}, \"y_m\": {:.4}, \"yaw_rad\": {:.4}, \"forward_s\": {:.3}, \
          \"forward_speed_m_s\": {:.3}, \"steps\": {}, \"min_zmp_margin_conservative_m\": {:.4}, \
          \"min_zmp_margin_sole_m\": {:.4}, \"max_foot_slide_m\": {:.4}, \"fell\": {}, \
-         \"error\": {:?}, \"sim_s\": {:.2}, \"wall_s\": {:.2}, \"rtf\": {:.2}}}",
+         \"error\": {:?}, \"base_error_m\": {:.4}, \"base_error_rad\": {:.4}, \"sim_s\": {:.2}, \"wall_s\": {:.2}, \"rtf\": {:.2}}}",
         r.end.0,
         r.end.1,
         r.end.2,
@@ -74,6 +74,8 @@ fn main() -> ExitCode {
         r.meter.max_slide_m,
         r.meter.fell,
         r.error.unwrap_or_default(),
+        r.base_error.0,
+        r.base_error.1,
         r.sim_s,
         r.wall_s,
         r.sim_s / r.wall_s

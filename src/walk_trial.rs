@@ -46,6 +46,9 @@ pub struct WalkReport {
     pub wall_s: f64,
     /// A controller or simulator error that stopped the walk, if any.
     pub error: Option<String>,
+    /// The base estimate's error at the end, against the ground-truth waist: horizontal
+    /// position, m, and yaw, rad.
+    pub base_error: (f64, f64),
 }
 
 /// Runs `trial` with the workspace at `root`.
@@ -126,6 +129,14 @@ pub fn run_walk(root: &Path, trial: &WalkTrial) -> Result<WalkReport, String> {
     }
     let feet = ["LLEG_FT", "RLEG_FT"].map(|n| robot.world().frame_pose(n).unwrap_or_default());
     let mid = middle_frame(&feet);
+    let truth = robot.world().ground_truth().waist;
+    let est = ctl.state().base;
+    let base_error = (
+        (truth.translation.vector - est.translation.vector)
+            .xy()
+            .norm(),
+        (yaw_of(&truth) - yaw_of(&est)).abs(),
+    );
     Ok(WalkReport {
         end: (mid.translation.x, mid.translation.y, yaw_of(&mid)),
         forward_s,
@@ -134,5 +145,6 @@ pub fn run_walk(root: &Path, trial: &WalkTrial) -> Result<WalkReport, String> {
         sim_s: ctl.state().time_s,
         wall_s: wall.elapsed().as_secs_f64(),
         error,
+        base_error,
     })
 }

@@ -1,7 +1,8 @@
-//! Issue 13, "The catalog": objects carried to a goal 1.1 m beyond where they start, by the
-//! strategy the probes decide, with steps: lift (carry while walking), push (walk behind the
-//! object pushing it). One object per strategy here; `scripts/carry_catalog.sh` runs the whole
-//! catalog for the README's table.
+//! Issue 13, "The catalog": catalog objects placed 1.0 m further than the probing stance
+//! (`tests/objects/*_far.yaml`, the catalog's files with the pose moved) are approached,
+//! decided as in the catalog, and carried to a goal 1.1 m beyond where they start, with steps:
+//! lift (carry while walking), push (walk behind the object pushing it).
+//! `scripts/carry_catalog.py` runs the whole catalog for the README's table.
 //!
 //! Tolerances are the issue's: at least 1.0 m carried, the object's frame origin within 0.05 m
 //! of the goal (ground truth), no fall. The goal lies 1.1 m ahead so that both hold at once
@@ -11,10 +12,14 @@ mod common;
 
 use serde_json::Value;
 
-/// The catalog object's starting x, m (its kinematic pose in `objects/NAME.yaml`).
+/// The test object's file (a catalog object 1.0 m further).
+fn far(object: &str) -> String {
+    format!("tests/objects/{object}_far.yaml")
+}
+
+/// The object's starting x, m (its kinematic pose).
 fn start_x(object: &str) -> f64 {
-    let text = std::fs::read_to_string(common::root().join(format!("objects/{object}.yaml")))
-        .expect("object file");
+    let text = std::fs::read_to_string(common::root().join(far(object))).expect("object file");
     let doc: serde_yaml::Value = serde_yaml::from_str(&text).expect("yaml");
     doc["kinematic"]["pose"]["xyz"][0].as_f64().expect("pose x")
 }
@@ -51,4 +56,21 @@ fn the_garbage_box_is_lifted_and_carried_over_a_metre_to_its_goal() {
 #[test]
 fn the_drawer_is_pushed_over_a_metre_to_its_goal_walking_behind_it() {
     carried_to_goal("drawer", "push");
+}
+
+#[test]
+fn objects_one_metre_further_are_approached_and_decided_as_the_catalog_ones() {
+    // The approach is 1.0 m: five 0.2 m increments and the closing step.
+    for (object, strategy) in [
+        ("garbage_box", "lift"),
+        ("drawer", "push"),
+        ("cupboard", "pivot"),
+    ] {
+        let file = far(object);
+        let s = common::bt_run_summary(&["trees/decide.yaml", "--object", &file, "--json"]);
+        assert_eq!(s["status"], "success", "{object}: {s}");
+        assert_eq!(s["strategy"], strategy, "{object}: {s}");
+        assert_eq!(s["steps"], 6, "{object}: {s}");
+        assert_eq!(s["fell"], false, "{object}: {s}");
+    }
 }

@@ -57,9 +57,15 @@ impl WalkTo {
                 PortSpec::input(
                     "frame",
                     PortType::Enum(FRAMES),
-                    "frame of the goal: world | robot | object",
+                    "frame of the goal: world | robot | object | grasp",
                 )
                 .with_default(Value::Str("world".into())),
+                PortSpec::input(
+                    "grasp",
+                    PortType::String,
+                    "grasp pair of the object model, for frame: grasp",
+                )
+                .with_default(Value::Str("".into())),
                 PortSpec::input(
                     "carry",
                     PortType::Bool,

@@ -43,6 +43,12 @@ impl std::fmt::Display for PlanError {
     }
 }
 
+/// A foot within this of its place at the goal, m and rad, needs no step: a centimetre is a
+/// third of the gripper's capture, which `reach` corrects, and half a step would be noise.
+pub const ARRIVED_M: f64 = 0.01;
+/// See [`ARRIVED_M`].
+pub const ARRIVED_RAD: f64 = 0.02;
+
 /// Most steps one plan may hold (about 40 m at 0.2 m per step).
 pub const MAX_STEPS: usize = 200;
 
@@ -81,7 +87,8 @@ pub fn foot_in(mid: &Isometry3<f64>, side: Side, width_m: f64) -> Isometry3<f64>
 
 /// Footsteps that take the feet from `feet` (`[left, right]` sole poses, world) to a stance
 /// whose middle frame is at `(x, y)` m facing `yaw_rad` (world), on the floor the feet stand
-/// on. An empty plan when the feet already stand there (within 1 mm and 0.01 rad).
+/// on. An empty plan when both feet already stand there (within [`ARRIVED_M`] and
+/// [`ARRIVED_RAD`]).
 pub fn plan_footsteps(
     feet: &[Isometry3<f64>; 2],
     goal_x_m: f64,
@@ -118,7 +125,8 @@ pub fn plan_footsteps(
     });
     let already = (0..2).all(|i| {
         let d = feet_at_goal[i].translation.vector - feet[i].translation.vector;
-        d.xy().norm() < 1e-3 && wrap_angle(yaw_of(&feet_at_goal[i]) - yaw_of(&feet[i])).abs() < 0.01
+        d.xy().norm() < ARRIVED_M
+            && wrap_angle(yaw_of(&feet_at_goal[i]) - yaw_of(&feet[i])).abs() < ARRIVED_RAD
     });
     if already {
         return Ok(Vec::new());
