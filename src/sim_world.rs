@@ -444,6 +444,12 @@ impl World<MissionContext> for SimWorld {
 
     /// The paper's Figs. 10, 11 and 15 from the mission record (see [`crate::plot`]).
     fn write_plots(&self, dir: &Path) -> Result<Vec<PathBuf>, String> {
-        crate::plot::write_mission_plots(&self.ctx.record, dir).map_err(|e| e.to_string())
+        let path: Vec<(f64, f64)> = self
+            .object_samples
+            .iter()
+            .step_by(10)
+            .map(|o| (o.origin_m.x, o.origin_m.y))
+            .collect();
+        crate::plot::write_mission_plots(&self.ctx.record, &path, dir).map_err(|e| e.to_string())
     }
 }

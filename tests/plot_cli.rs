@@ -53,6 +53,7 @@ fn synthetic_record() -> MissionRecord {
             target_force_n: [[-push, 0.0, -pull], [-push, 0.0, -pull]],
             hands_x_m: x,
             hands_pitch_rad: PITCH0_RAD + 0.001 * (t - TS_START_S).max(0.0),
+            balance: Default::default(),
         });
     }
     r.verdicts.push(VerdictRecord {
@@ -99,8 +100,9 @@ fn has_colour(img: &RgbImage, c: plotters::style::RGBColor) -> bool {
 #[test]
 fn three_figures_are_written_as_pngs_of_their_size_with_thresholds_and_verdicts() {
     let dir = scratch("three");
-    let written = write_mission_plots(&synthetic_record(), &dir).expect("figures written");
-    let expected: Vec<PathBuf> = FIGURES.iter().map(|f| dir.join(f.file_name)).collect();
+    let written = write_mission_plots(&synthetic_record(), &[], &dir).expect("figures written");
+    // The walking figures are drawn only for a run that walked; this record stands.
+    let expected: Vec<PathBuf> = FIGURES[..3].iter().map(|f| dir.join(f.file_name)).collect();
     assert_eq!(written, expected);
     for (path, spec) in written.iter().zip(FIGURES.iter()) {
         let img = decode_png(path, spec);
@@ -116,12 +118,12 @@ fn three_figures_are_written_as_pngs_of_their_size_with_thresholds_and_verdicts(
 fn a_second_call_refuses_to_overwrite_and_leaves_the_files_untouched() {
     let dir = scratch("twice");
     let record = synthetic_record();
-    let first = write_mission_plots(&record, &dir).expect("first call writes");
+    let first = write_mission_plots(&record, &[], &dir).expect("first call writes");
     let before: Vec<Vec<u8>> = first
         .iter()
         .map(|p| std::fs::read(p).expect("readable"))
         .collect();
-    let err = write_mission_plots(&record, &dir).expect_err("second call refuses");
+    let err = write_mission_plots(&record, &[], &dir).expect_err("second call refuses");
     assert_eq!(
         err,
         PlotError::Exists {
@@ -186,7 +188,7 @@ fn fig11_shows_changes_since_the_probe_start_against_the_thresholds() {
 fn absent_data_skips_figures_without_failing() {
     let dir = scratch("absent");
     assert_eq!(
-        write_mission_plots(&MissionRecord::default(), &dir),
+        write_mission_plots(&MissionRecord::default(), &[], &dir),
         Ok(vec![])
     );
     assert!(
@@ -197,8 +199,8 @@ fn absent_data_skips_figures_without_failing() {
     let mut r = synthetic_record();
     r.verdicts.clear();
     r.samples[10].hand_force_n[0][2] = f64::NAN;
-    assert_eq!(mission_figures(&r).len(), 2);
-    let written = write_mission_plots(&r, &dir).expect("written");
+    assert_eq!(mission_figures(&r, &[]).len(), 2);
+    let written = write_mission_plots(&r, &[], &dir).expect("written");
     assert_eq!(
         written,
         vec![dir.join(FIG10.file_name), dir.join(FIG15.file_name)]

@@ -13,7 +13,7 @@ trees:
       name: tumble
       children:
         - select_grasp_point: {strategy: "{strategy}", grasp: "{grasp}"}
-        - walk_to: {name: approach, frame: grasp, grasp: "{grasp}", x_m: -0.34}   # the probing stance
+        - walk_to: {name: approach, frame: near_face, x_m: -0.28}   # the probing stance
         - reach: {grasp: "{grasp}"}
         - grasp
         - execute_strategy: {strategy: "{strategy}", grasp: "{grasp}", failure: "{exec_failure}"}

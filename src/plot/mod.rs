@@ -14,6 +14,7 @@ pub mod error;
 pub mod fig10;
 pub mod fig11;
 pub mod fig15;
+pub mod fig_walk;
 pub mod figure;
 pub mod font;
 pub mod output;
@@ -25,20 +26,24 @@ use std::path::{Path, PathBuf};
 use haul_behaviors::leaves::MissionRecord;
 
 pub use error::PlotError;
+pub use fig_walk::{FIG_WALK_TOP, FIG_WALK_ZMP};
 pub use fig10::FIG10;
 pub use fig11::FIG11;
 pub use fig15::FIG15;
 pub use figure::{Figure, FigureSpec};
 
 /// Every figure this module can write, in the order written.
-pub const FIGURES: [FigureSpec; 3] = [FIG10, FIG11, FIG15];
+pub const FIGURES: [FigureSpec; 5] = [FIG10, FIG11, FIG15, FIG_WALK_ZMP, FIG_WALK_TOP];
 
-/// The figures `record` has data for.
-pub fn mission_figures(record: &MissionRecord) -> Vec<Figure> {
+/// The figures `record` has data for (`object_xy_m`: the object's ground-truth path for the
+/// walking top view, may be empty).
+pub fn mission_figures(record: &MissionRecord, object_xy_m: &[(f64, f64)]) -> Vec<Figure> {
     [
         fig10::build(record),
         fig11::build(record),
         fig15::build(record),
+        fig_walk::zmp_figure(record),
+        fig_walk::top_view(record, object_xy_m),
     ]
     .into_iter()
     .flatten()
@@ -56,13 +61,17 @@ pub fn existing_figure_files(dir: &Path) -> Vec<PathBuf> {
 
 /// Writes the figures `record` has data for into `dir` (created if missing) and returns the
 /// files written. Refuses, before writing anything, if a file of a figure's name exists.
-pub fn write_mission_plots(record: &MissionRecord, dir: &Path) -> Result<Vec<PathBuf>, PlotError> {
+pub fn write_mission_plots(
+    record: &MissionRecord,
+    object_xy_m: &[(f64, f64)],
+    dir: &Path,
+) -> Result<Vec<PathBuf>, PlotError> {
     font::ensure_font()?;
     std::fs::create_dir_all(dir).map_err(|e| PlotError::CreateDir {
         dir: dir.to_path_buf(),
         cause: e.to_string(),
     })?;
-    let figures = mission_figures(record);
+    let figures = mission_figures(record, object_xy_m);
     if let Some(path) = figures
         .iter()
         .map(|f| dir.join(f.spec.file_name))

@@ -150,7 +150,7 @@ impl Panel {
             }
             let (color, width) = (c.color, c.stroke_px);
             let s = style(color, width);
-            if c.dashed {
+            let series = if c.dashed {
                 chart
                     .draw_series(DashedLineSeries::new(pts, 8, 5, s))
                     .map_err(|e| e.to_string())?
@@ -158,9 +158,13 @@ impl Panel {
                 chart
                     .draw_series(LineSeries::new(pts, s))
                     .map_err(|e| e.to_string())?
+            };
+            // A curve without a label (the second and later footprints) has no legend entry.
+            if !c.label.is_empty() {
+                series.label(&c.label).legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 24, y)], style(color, width))
+                });
             }
-            .label(&c.label)
-            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 24, y)], style(color, width)));
         }
         let lines = self
             .hlines

@@ -21,7 +21,7 @@ trees:
           child:
             sequence:
               - select_grasp_point: {strategy: lift, grasp: "{probe_grasp}"}
-              - walk_to: {name: approach, frame: grasp, grasp: "{probe_grasp}", x_m: -0.34}
+              - walk_to: {name: approach, frame: near_face, x_m: -0.28}
               - reach: {grasp: "{probe_grasp}"}
               - grasp
           on: {success: probe_leaving_floor, failure: failure}

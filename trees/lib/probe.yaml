@@ -18,10 +18,10 @@ trees:
       name: probe
       children:
         - select_grasp_point: {strategy: lift, grasp: "{probe_grasp}"}
-        # The probing stance: the grasp pair 0.34 m ahead of the feet's middle, facing the
-        # object (where every catalog grasp point lies from a robot at the origin). An object
-        # already there needs no step.
-        - walk_to: {name: approach, frame: grasp, grasp: "{probe_grasp}", x_m: -0.34}
+        # The probing stance: the object's near face 0.28 m ahead of the feet's middle, facing
+        # it (the knees' and hands' clearance; where every catalog and test object stands from
+        # a robot at the origin). An object already there needs no step.
+        - walk_to: {name: approach, frame: near_face, x_m: -0.28}
         - reach: {grasp: "{probe_grasp}"}
         - grasp
         - fallback:

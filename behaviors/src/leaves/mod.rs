@@ -30,7 +30,7 @@ pub mod tilt_slide_spo;
 pub mod walking;
 
 pub use context::{MissionConfig, MissionContext, ThresholdError};
-pub use record::{MissionRecord, SignalSample, VerdictRecord};
+pub use record::{BalanceSample, MissionRecord, SignalSample, VerdictRecord};
 
 use haul_engine::{Status, TickCtx};
 

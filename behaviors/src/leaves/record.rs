@@ -23,6 +23,25 @@ pub struct SignalSample {
     /// Mean pitch of the two grasp frames about world y, rad (from the hands' yaw-free
     /// pitch, see [`hand_pitch_rad`]).
     pub hands_pitch_rad: f64,
+    /// Balance and walking signals (the walking figures).
+    pub balance: BalanceSample,
+}
+
+/// The controller's balance signals at one sample, world frame, m (the walking figures).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct BalanceSample {
+    /// Whether a walk was under way.
+    pub walking: bool,
+    /// The gait's ZMP reference (the support centre when standing).
+    pub zmp_ref_m: [f64; 2],
+    /// The ZMP measured by the sole sensors, when the feet carry load.
+    pub zmp_m: Option<[f64; 2]>,
+    /// The CoM estimated from the measured configuration.
+    pub com_m: [f64; 2],
+    /// The feet's planned soles: x, y (m) and yaw (rad), `[left, right]`.
+    pub feet: [[f64; 3]; 2],
+    /// Which feet supported the robot, `[left, right]`.
+    pub support: [bool; 2],
 }
 
 /// A verdict of an SPO leaf.
@@ -73,6 +92,17 @@ impl MissionRecord {
             hands_pitch_rad: 0.5
                 * (hand_pitch_rad(&p[0], &convention.hand_in_contact[0])
                     + hand_pitch_rad(&p[1], &convention.hand_in_contact[1])),
+            balance: BalanceSample {
+                walking: state.walking,
+                zmp_ref_m: [state.zmp_ref_m.x, state.zmp_ref_m.y],
+                zmp_m: state.zmp_m.map(|z| [z.x, z.y]),
+                com_m: [state.com_m.x, state.com_m.y],
+                feet: state.feet_target.map(|f| {
+                    let r = f.rotation.to_rotation_matrix();
+                    [f.translation.x, f.translation.y, r[(1, 0)].atan2(r[(0, 0)])]
+                }),
+                support: state.support,
+            },
         });
     }
 

@@ -20,7 +20,7 @@ use crate::leaves::fail;
 use crate::robot_io::Side;
 
 /// Frames a `walk_to` goal may be given in.
-const FRAMES: &[&str] = &["world", "robot", "object", "grasp"];
+const FRAMES: &[&str] = &["world", "robot", "object", "grasp", "near_face"];
 
 /// `walk_to`: walks the feet's middle frame to a goal pose.
 pub struct WalkTo {
@@ -37,7 +37,7 @@ impl WalkTo {
     pub fn spec() -> LeafSpec {
         LeafSpec {
             name: "walk_to",
-            doc: "Walks so that the middle frame of the feet (halfway between the soles, facing their mean yaw) ends at (x_m, y_m) facing yaw_rad, in the world, relative to where the robot stands now (`robot`: x forward, y left), relative to the object's believed frame (`object`), or relative to a grasp pair (`grasp`: origin on the floor under the midpoint of its two points, axes the object's heading), e.g. the probing stance `{frame: grasp, grasp: \"{probe_grasp}\", x_m: -0.34}`. Footsteps are planned within the gait's stride, side and turn limits; success when the robot stands still at the goal, at once if it already stands there. With carry: true the hands' references move with the body (a held object is carried, a pushed one is pushed along).",
+            doc: "Walks so that the middle frame of the feet (halfway between the soles, facing their mean yaw) ends at (x_m, y_m) facing yaw_rad, in the world, relative to where the robot stands now (`robot`: x forward, y left), relative to the object's believed frame (`object`), relative to a grasp pair (`grasp`: origin on the floor under the midpoint of its two points, axes the object's heading), or relative to the object's near face (`near_face`: origin on the floor at the middle of the face of its boxes nearest the robot, axes the object's heading), e.g. the probing stance `{frame: near_face, x_m: -0.28}`. Footsteps are planned within the gait's stride, side and turn limits; success when the robot stands still at the goal, at once if it already stands there. With carry: true the hands' references move with the body (a held object is carried, a pushed one is pushed along).",
             kind: LeafKind::Action,
             ports: vec![
                 PortSpec::input(
@@ -57,7 +57,7 @@ impl WalkTo {
                 PortSpec::input(
                     "frame",
                     PortType::Enum(FRAMES),
-                    "frame of the goal: world | robot | object | grasp",
+                    "frame of the goal: world | robot | object | grasp | near_face",
                 )
                 .with_default(Value::Str("world".into())),
                 PortSpec::input(
@@ -113,6 +113,22 @@ impl WalkTo {
             "object" => {
                 let p = m.object.pose();
                 flat_pose(p.translation.x, p.translation.y, yaw_of(p))
+            }
+            "near_face" => {
+                // The face of the object's boxes nearest the robot: the least x of any box in
+                // the object frame (x points away from a robot that faces it).
+                let p = *m.object.pose();
+                let near = m
+                    .object
+                    .boxes()
+                    .iter()
+                    .map(|b| b.center[0] - 0.5 * b.size[0])
+                    .fold(f64::INFINITY, f64::min);
+                if !near.is_finite() {
+                    return Err("there is no object in this world to walk up to".into());
+                }
+                let w = p * nalgebra::Point3::new(near, 0.0, 0.0);
+                flat_pose(w.x, w.y, yaw_of(&p))
             }
             _ => {
                 let pair = m.object.grasp_pair(&grasp).ok_or_else(|| {

@@ -440,11 +440,16 @@ mod tests {
     #[test]
     fn the_zmp_reference_is_continuous() {
         let plan = plan();
+        // A minimum-jerk shift of distance D over T peaks at 1.875 D / T; every shift of this
+        // plan is under 0.3 m (a 0.2 m stride across the 0.19 m stance), over at least the
+        // double support: per millisecond at most this much.
+        let p = plan.params;
+        let bound = 1.875 * 0.3 / p.double_support_s.min(p.start_shift_s) * 1e-3;
         let mut prev = plan.zmp_m(0.0);
         let mut t = 0.0;
         while t < plan.end_s() + 0.1 {
             let z = plan.zmp_m(t);
-            assert!((z - prev).norm() < 2e-3, "jump at {t}: {prev} -> {z}");
+            assert!((z - prev).norm() < bound, "jump at {t}: {prev} -> {z}");
             prev = z;
             t += 1e-3;
         }
