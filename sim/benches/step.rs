@@ -1,47 +1,51 @@
-//! Cost of one 1 ms control period: the robot standing, and the robot holding a 20 kg box.
-//! Real-time factor = 1 ms / (time per step). Results and settings: sim/README.md.
+//! Cost of one 1 ms step in each benchmark scene of [`haul_sim::scenes`]: standing, a 20 kg box
+//! resting in front, holding a 20 kg box with both hands, and sliding a 20 kg box on the floor
+//! back and forth with both hands (the contact-rich case). Real-time factor = 1 ms / (time per
+//! step). Results and settings: README "Measured performance".
+//!
+//! Each scene's world is rebuilt (untimed) after 10 simulated seconds, so that however many
+//! steps criterion asks for, they are steps of the scene as it is meant to be (the same 10 s
+//! `benches/vs_mujoco/run.sh` times); the scene's check runs at every rebuild.
+
+use std::time::{Duration, Instant};
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use haul_sim::{GripCommand, JointTargets, ObjectSource, World, WorldConfig};
+use haul_sim::{Scene, SceneRun};
 
-fn root() -> std::path::PathBuf {
-    std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
-}
+/// Steps of one scene before its world is rebuilt: 10 s at 1 ms.
+const STEPS_PER_WORLD: u64 = 10_000;
 
-fn box20() -> haul_sim::ObjectSpec {
-    let text = "name: box20\ndescription: \"20 kg box held at its centre line\"\nexpected_strategy: push\nkinematic:\n  pose: { xyz: [0.45, 0.0, 0.0], rpy: [0, 0, 0] }\n  boxes:\n    - { size: [0.3, 0.3, 0.3], center: [0, 0, 0.15] }\n  grasp_points:\n    - { name: mid, left: [0.0, 0.15, 0.15], right: [0.0, -0.15, 0.15] }\nphysical:\n  mass_kg: 20.0\n  com_offset_m: [0, 0, 0]\n  floor_friction: 0.5\n";
-    haul_sim::objects::parse_object(text, std::path::Path::new("box20.yaml")).expect("box")
+fn build(scene: Scene) -> SceneRun {
+    let root = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..");
+    scene.build(&root).expect("scene")
 }
 
 fn bench(c: &mut Criterion) {
-    let mut world = World::new(WorldConfig::for_workspace(&root())).expect("world");
-    let targets = JointTargets {
-        q_rad: world.initial_q_rad(),
-        grip: [GripCommand::Keep; 2],
-    };
-    c.bench_function("standing_step_1ms", |b| {
-        b.iter(|| world.step(&targets).expect("step"))
-    });
-
-    let mut cfg = WorldConfig::for_workspace(&root());
-    cfg.object = Some(ObjectSource::Spec(Box::new(box20())));
-    cfg.hold_object_at_start = true;
-    let mut world = World::new(cfg).expect("world");
-    let q = world.initial_q_rad();
-    world
-        .step(&JointTargets {
-            q_rad: q.clone(),
-            grip: [GripCommand::Grasp; 2],
-        })
-        .expect("grasp");
-    let targets = JointTargets {
-        q_rad: q,
-        grip: [GripCommand::Keep; 2],
-    };
-    c.bench_function("holding_20kg_step_1ms", |b| {
-        b.iter(|| world.step(&targets).expect("step"))
-    });
-    assert_eq!(world.held(), [true, true], "the box stayed in the hands");
+    for scene in Scene::ALL {
+        let mut run = build(scene);
+        let mut taken = 0u64;
+        c.bench_function(&format!("{}_step_1ms", scene.name()), |b| {
+            b.iter_custom(|iters| {
+                let mut total = Duration::ZERO;
+                for _ in 0..iters {
+                    if taken == STEPS_PER_WORLD {
+                        run.check().expect("scene check");
+                        run = build(scene);
+                        taken = 0;
+                    }
+                    let t = Instant::now();
+                    run.step().expect("step");
+                    total += t.elapsed();
+                    taken += 1;
+                    if taken % 100 == 0 {
+                        run.sample();
+                    }
+                }
+                total
+            })
+        });
+        run.check().expect("scene check");
+    }
 }
 
 criterion_group!(benches, bench);

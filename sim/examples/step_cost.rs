@@ -1,97 +1,124 @@
-//! Cost of one 1 ms step, standing and holding a 20 kg box (the scenes of `benches/step.rs`),
-//! robust to a loaded machine: the steps run in batches of 100 and the cheapest batch is kept.
+//! Cost of one 1 ms step in the benchmark scenes of [`haul_sim::scenes`], robust to a loaded
+//! machine.
 //!
-//! `cargo run -p haul-sim --release --example step_cost -- [--batches N] [--scene standing|holding]`
-//! prints one JSON line: `standing_us` and `holding_20kg_us` (minimum over batches, per step) and
-//! the medians; `--scene` runs one scene only (the other is reported as null).
+//! `cargo run -p haul-sim --release --example step_cost -- [--scene NAME]... [--runs R]
+//! [--seconds S]` runs each scene (default: all four, `standing`, `box_in_front`,
+//! `holding_20kg`, `pushing_20kg`) `R` times (default 3), each from a freshly built world for `S`
+//! simulated seconds (default 10), and prints one JSON line per scene:
+//!
+//! * `us_per_step`: per run, wall time of the whole run / steps (the world's construction and
+//!   the grasp step are not timed), with `min_us` and `median_us` over the runs;
+//! * `cpu_us_per_step_min`: the same from the thread's CPU time (less disturbed by other jobs);
+//! * `best_100_us`: the cheapest batch of 100 consecutive steps over all runs;
+//! * `object_x_span_m`: how far the object's x ranged (least over the runs; pushing: ~0.06);
+//! * `ok`: the scene's own check ([`haul_sim::SceneRun::check`]: no fall, held, box slid).
+//!
+//! The scenes of a round run one after the other, rounds repeat: a load change hits every scene.
 
+use std::path::PathBuf;
 use std::time::Instant;
 
-use haul_sim::{GripCommand, JointTargets, ObjectSource, World, WorldConfig};
+use haul_sim::Scene;
 
-fn root() -> std::path::PathBuf {
-    std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
-fn box20() -> haul_sim::ObjectSpec {
-    let text = "name: box20\ndescription: \"20 kg box held at its centre line\"\nexpected_strategy: push\nkinematic:\n  pose: { xyz: [0.45, 0.0, 0.0], rpy: [0, 0, 0] }\n  boxes:\n    - { size: [0.3, 0.3, 0.3], center: [0, 0, 0.15] }\n  grasp_points:\n    - { name: mid, left: [0.0, 0.15, 0.15], right: [0.0, -0.15, 0.15] }\nphysical:\n  mass_kg: 20.0\n  com_offset_m: [0, 0, 0]\n  floor_friction: 0.5\n";
-    haul_sim::objects::parse_object(text, std::path::Path::new("box20.yaml")).expect("box")
+/// This thread's CPU time, s (Linux `/proc/thread-self/stat`: utime + stime, clock ticks).
+fn thread_cpu_s() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/thread-self/stat").ok()?;
+    let rest = &stat[stat.rfind(')')? + 2..];
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let ticks: f64 = f.get(11)?.parse::<f64>().ok()? + f.get(12)?.parse::<f64>().ok()?;
+    Some(ticks / 100.0)
 }
 
-/// (min, median) µs per step over `batches` batches of 100 steps.
-fn measure(world: &mut World, targets: &JointTargets, batches: usize) -> (f64, f64) {
-    let mut per_step: Vec<f64> = (0..batches)
-        .map(|_| {
-            let t = Instant::now();
-            for _ in 0..100 {
-                world.step(targets).expect("step");
-            }
-            t.elapsed().as_secs_f64() * 1.0e6 / 100.0
-        })
-        .collect();
-    per_step.sort_by(f64::total_cmp);
-    (per_step[0], per_step[per_step.len() / 2])
+/// One run's result: wall µs per step, CPU µs per step, cheapest 100-step batch µs per step, the
+/// scene's check, the object's x span (m).
+type Run = (f64, Option<f64>, f64, Result<(), String>, f64);
+
+/// One run of `scene` for `seconds` of simulated time.
+fn run(scene: Scene, seconds: f64) -> Run {
+    let mut s = scene.build(&root()).expect("scene");
+    let steps = (seconds / s.world.control_period_s()).round() as usize;
+    let mut best = f64::INFINITY;
+    let cpu0 = thread_cpu_s();
+    let start = Instant::now();
+    let mut batch = Instant::now();
+    for k in 0..steps {
+        s.step().expect("step");
+        if k % 100 == 99 {
+            best = best.min(batch.elapsed().as_secs_f64() * 1.0e4);
+            s.sample();
+            batch = Instant::now();
+        }
+    }
+    let wall = start.elapsed().as_secs_f64() * 1.0e6 / steps as f64;
+    let cpu = cpu0
+        .zip(thread_cpu_s())
+        .map(|(a, b)| (b - a) * 1.0e6 / steps as f64);
+    (wall, cpu, best, s.check(), s.object_x_span_m())
 }
 
 fn main() {
-    let mut batches = 100;
-    let mut scene = String::from("both");
+    let mut scenes = Vec::new();
+    let mut runs = 3;
+    let mut seconds = 10.0;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
+        let mut value = || args.next().unwrap_or_else(|| panic!("{a} needs a value"));
         match a.as_str() {
-            "--batches" => {
-                batches = args
-                    .next()
-                    .and_then(|v| v.parse().ok())
-                    .filter(|&b| b > 0)
-                    .expect("--batches needs a positive integer");
+            "--scene" => {
+                let v = value();
+                scenes.push(Scene::from_name(&v).unwrap_or_else(|| {
+                    panic!("unknown scene {v}: standing, box_in_front, holding_20kg, pushing_20kg")
+                }));
             }
-            "--scene" => scene = args.next().expect("--scene needs standing or holding"),
+            "--runs" => {
+                runs = value()
+                    .parse()
+                    .ok()
+                    .filter(|&r| r > 0)
+                    .expect("--runs needs a positive integer")
+            }
+            "--seconds" => {
+                seconds = value()
+                    .parse()
+                    .ok()
+                    .filter(|&s: &f64| s >= 0.1 && s.is_finite())
+                    .expect("--seconds needs a number >= 0.1")
+            }
             _ => panic!("unknown argument {a}"),
         }
     }
-    assert!(
-        ["both", "standing", "holding"].contains(&scene.as_str()),
-        "--scene must be standing or holding"
-    );
-    let fmt =
-        |r: Option<(f64, f64)>| r.map(|(min, med)| (format!("{min:.1}"), format!("{med:.1}")));
-    let none = || ("null".to_string(), "null".to_string());
-
-    let standing = (scene != "holding").then(|| {
-        let mut world = World::new(WorldConfig::for_workspace(&root())).expect("world");
-        let targets = JointTargets {
-            q_rad: world.initial_q_rad(),
-            grip: [GripCommand::Keep; 2],
-        };
-        measure(&mut world, &targets, batches)
-    });
-    let holding = (scene != "standing").then(|| holding(batches));
-    let (s_min, s_med) = fmt(standing).unwrap_or_else(none);
-    let (h_min, h_med) = fmt(holding).unwrap_or_else(none);
-    println!(
-        "{{\"standing_us\": {s_min}, \"standing_median_us\": {s_med}, \"holding_20kg_us\": {h_min}, \"holding_20kg_median_us\": {h_med}}}"
-    );
-}
-
-/// The holding scene: (min, median) µs per step.
-fn holding(batches: usize) -> (f64, f64) {
-    let mut cfg = WorldConfig::for_workspace(&root());
-    cfg.object = Some(ObjectSource::Spec(Box::new(box20())));
-    cfg.hold_object_at_start = true;
-    let mut world = World::new(cfg).expect("world");
-    let q = world.initial_q_rad();
-    world
-        .step(&JointTargets {
-            q_rad: q.clone(),
-            grip: [GripCommand::Grasp; 2],
-        })
-        .expect("grasp");
-    let targets = JointTargets {
-        q_rad: q,
-        grip: [GripCommand::Keep; 2],
-    };
-    let result = measure(&mut world, &targets, batches);
-    assert_eq!(world.held(), [true, true], "the box stayed in the hands");
-    result
+    if scenes.is_empty() {
+        scenes = Scene::ALL.to_vec();
+    }
+    let mut results: Vec<Vec<Run>> = vec![Vec::new(); scenes.len()];
+    for _ in 0..runs {
+        for (i, &scene) in scenes.iter().enumerate() {
+            results[i].push(run(scene, seconds));
+        }
+    }
+    for (scene, rs) in scenes.iter().zip(&results) {
+        let mut wall: Vec<f64> = rs.iter().map(|r| r.0).collect();
+        wall.sort_by(f64::total_cmp);
+        let cpu = rs
+            .iter()
+            .filter_map(|r| r.1)
+            .min_by(f64::total_cmp)
+            .map_or("null".to_string(), |c| format!("{c:.2}"));
+        let best = rs.iter().map(|r| r.2).fold(f64::INFINITY, f64::min);
+        let ok = rs.iter().find_map(|r| r.3.clone().err());
+        let span = rs.iter().map(|r| r.4).fold(f64::INFINITY, f64::min);
+        let list: Vec<String> = rs.iter().map(|r| format!("{:.2}", r.0)).collect();
+        println!(
+            "{{\"scene\": \"{}\", \"seconds\": {seconds}, \"runs\": {runs}, \"us_per_step\": [{}], \"min_us\": {:.2}, \"median_us\": {:.2}, \"cpu_us_per_step_min\": {cpu}, \"best_100_us\": {best:.2}, \"object_x_span_m\": {span:.4}, \"ok\": {}}}",
+            scene.name(),
+            list.join(", "),
+            wall[0],
+            wall[wall.len() / 2],
+            ok.map_or("true".to_string(), |e| format!("{e:?}")),
+        );
+    }
 }

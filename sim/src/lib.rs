@@ -10,6 +10,7 @@
 //!   real HRP-2 measures, nothing more.
 //! * [`World::object_view`] is what the robot may know of the object (shape, start pose, grasp
 //!   points). [`World::ground_truth`] is for tests and metrics only.
+//! * [`scenes`]: the benchmark scenes (standing, a box in front, holding 20 kg, pushing 20 kg).
 //! * Disturbances: [`World::add_disturbance`] (a push for a while, mass added mid-run) and
 //!   [`World::add_obstacle`].
 //!
@@ -29,6 +30,7 @@ pub mod io;
 pub mod noise;
 pub mod objects;
 pub mod robot;
+pub mod scenes;
 pub(crate) mod step;
 pub mod world;
 
@@ -42,4 +44,5 @@ pub use io::{
 pub use noise::{ChannelNoise, Rng, SensorNoise};
 pub use objects::{ObjectKinematics, ObjectSpec, Strategy};
 pub use robot::{RobotModel, ServoGains};
+pub use scenes::{Scene, SceneRun};
 pub use world::World;

@@ -214,22 +214,7 @@ impl World {
                 });
             };
             let hold = Vector3::from(crate::config::HOLD_POINT_M);
-            let mid = (pair.left_m + pair.right_m) / 2.0;
-            let roots = crate::robot::build::limb_roots(&model);
-            for (side, grasp) in grasp_frame.iter().enumerate() {
-                let chain = crate::robot::reach::chain_to(&model, grasp.link);
-                let start = chain.iter().position(|j| roots[*j]).unwrap_or(0);
-                let target = hold + pair.point(side) - mid;
-                q0 = crate::robot::reach::reach(
-                    &model,
-                    &base,
-                    &q0,
-                    &chain[start..],
-                    grasp,
-                    &target,
-                    &Vector3::y(),
-                )?;
-            }
+            q0 = crate::robot::reach::reach_pair(&model, &base, &q0, &grasp_frame, &pair, &hold)?;
             // Put the object where the hands now are.
             let poses = model.forward_kinematics(&base, &q0);
             let hand = |s: usize| {

@@ -6,8 +6,41 @@
 use nalgebra::{DMatrix, DVector, Isometry3, Vector3};
 
 use crate::error::SimError;
+use crate::objects::GraspPair;
 
 use super::model::{FrameSpec, RobotModel};
+
+/// Both arms reach the grasp pair `pair` with its midpoint at `hold_m` (world): each hand's
+/// `grasp_frame` (left, right) goes to `hold_m + pair.point(side) - midpoint`, palms along the
+/// world y axis, moving only that arm's joints (from its limb root). Returns the new joint vector
+/// (the other joints as in `q0`), or an error if a hand cannot reach.
+pub fn reach_pair(
+    model: &RobotModel,
+    base: &Isometry3<f64>,
+    q0: &[f64],
+    grasp_frame: &[FrameSpec; 2],
+    pair: &GraspPair,
+    hold_m: &Vector3<f64>,
+) -> Result<Vec<f64>, SimError> {
+    let mid = (pair.left_m + pair.right_m) / 2.0;
+    let roots = crate::robot::build::limb_roots(model);
+    let mut q = q0.to_vec();
+    for (side, grasp) in grasp_frame.iter().enumerate() {
+        let chain = chain_to(model, grasp.link);
+        let start = chain.iter().position(|j| roots[*j]).unwrap_or(0);
+        let target = hold_m + pair.point(side) - mid;
+        q = reach(
+            model,
+            base,
+            &q,
+            &chain[start..],
+            grasp,
+            &target,
+            &Vector3::y(),
+        )?;
+    }
+    Ok(q)
+}
 
 /// Joints from the root to `link`, in root-to-tip order.
 pub fn chain_to(model: &RobotModel, link: usize) -> Vec<usize> {
