@@ -37,7 +37,7 @@ fn bench(c: &mut Criterion) {
                     run.step().expect("step");
                     total += t.elapsed();
                     taken += 1;
-                    if taken % 100 == 0 {
+                    if taken.is_multiple_of(100) {
                         run.sample();
                     }
                 }

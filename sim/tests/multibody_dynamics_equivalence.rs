@@ -2,7 +2,9 @@
 //! `fast-multibody-dynamics` path) and factorizations (`vendor/rapier3d-f64/PATCHES.md`) give the
 //! same jacobians, mass matrices, free accelerations and `M⁻¹·b` as the original algorithms of
 //! rapier 0.36.1, kept in the vendored crate as `update_mass_matrix_reference` and run through
-//! `Multibody::dev_dynamics_snapshot`.
+//! `Multibody::dev_dynamics_snapshot`. The default build's own assembly (the original's operations
+//! restricted to the non-zero jacobian columns, `Multibody::dev_dynamics_snapshot_as_built`) must
+//! equal the original exactly.
 //!
 //! Models: the HRP-2 URDF as one multibody (free base, 30 revolute joints: a branching tree), and
 //! as the five multibodies the simulator builds (trunk with a free base, each limb on a free
@@ -198,6 +200,38 @@ fn compare(split: bool, configs: usize, vel_scale: f64, seed: u64) -> [f64; 4] {
             let guard = dt * mb.generalized_velocity().amax() >= 1.0e-3;
             let reference = mb.dev_dynamics_snapshot(dt, &mut bodies, true);
             let new = mb.dev_dynamics_snapshot(dt, &mut bodies, false);
+            // Without `fast-multibody-dynamics`, what this build runs every step (the original's
+            // operations on the non-zero columns only, PATCHES.md 6) is the original bit for bit
+            // (`==`; run after the fast path, so it must not depend on its workspaces).
+            #[cfg(not(feature = "fast-multibody-dynamics"))]
+            {
+                let built = mb.dev_dynamics_snapshot_as_built(dt, &mut bodies);
+                let differ = |a: &[f64], b: &[f64]| a.iter().zip(b).filter(|(x, y)| x != y).count();
+                for (what, a, b) in [
+                    (
+                        "M",
+                        built.augmented_mass.as_slice(),
+                        reference.augmented_mass.as_slice(),
+                    ),
+                    (
+                        "M_acc",
+                        built.acc_augmented_mass.as_slice(),
+                        reference.acc_augmented_mass.as_slice(),
+                    ),
+                    (
+                        "accelerations",
+                        built.accelerations.as_slice(),
+                        reference.accelerations.as_slice(),
+                    ),
+                ] {
+                    assert_eq!(
+                        differ(a, b),
+                        0,
+                        "as built, {what} differs from the original"
+                    );
+                }
+                assert_eq!(built.body_jacobians, reference.body_jacobians);
+            }
             // The constraint solver's `M⁻¹·b` (the in-place LU now, nalgebra's LU before), for
             // unit and dense right-hand sides.
             assert_eq!(
