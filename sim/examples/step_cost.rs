@@ -11,6 +11,8 @@
 //! * `cpu_us_per_step_min`: the same from the thread's CPU time (less disturbed by other jobs);
 //! * `best_100_us`: the cheapest batch of 100 consecutive steps over all runs;
 //! * `object_x_span_m`: how far the object's x ranged (least over the runs; pushing: ~0.06);
+//! * `state_digest`: a hash of the final state's bits (first run; every run of a scene is the
+//!   same): equal for two builds that simulate bit for bit alike;
 //! * `ok`: the scene's own check ([`haul_sim::SceneRun::check`]: no fall, held, box slid).
 //!
 //! The scenes of a round run one after the other, rounds repeat: a load change hits every scene.
@@ -34,8 +36,35 @@ fn thread_cpu_s() -> Option<f64> {
 }
 
 /// One run's result: wall µs per step, CPU µs per step, cheapest 100-step batch µs per step, the
-/// scene's check, the object's x span (m).
-type Run = (f64, Option<f64>, f64, Result<(), String>, f64);
+/// scene's check, the object's x span (m), the final state's digest.
+type Run = (f64, Option<f64>, f64, Result<(), String>, f64, u64);
+
+/// FNV-1a over the bits of the final state (joint angles and velocities, waist pose, object
+/// pose): equal digests mean bit-identical runs (to compare two builds of the vendored rapier).
+fn digest(s: &haul_sim::SceneRun) -> u64 {
+    let sensors = s.world.sensors();
+    let truth = s.world.ground_truth();
+    let mut values: Vec<f64> = sensors
+        .q_rad
+        .iter()
+        .chain(&sensors.dq_rad_s)
+        .copied()
+        .collect();
+    let mut pose = |p: &nalgebra::Isometry3<f64>| {
+        values.extend(p.translation.vector.iter());
+        values.extend(p.rotation.coords.iter());
+    };
+    pose(&truth.waist);
+    if let Some(o) = &truth.object {
+        pose(&o.pose);
+    }
+    values.iter().fold(0xcbf2_9ce4_8422_2325, |h, v| {
+        v.to_bits()
+            .to_le_bytes()
+            .iter()
+            .fold(h, |h, b| (h ^ u64::from(*b)).wrapping_mul(0x0100_0000_01b3))
+    })
+}
 
 /// One run of `scene` for `seconds` of simulated time.
 fn run(scene: Scene, seconds: f64) -> Run {
@@ -57,7 +86,7 @@ fn run(scene: Scene, seconds: f64) -> Run {
     let cpu = cpu0
         .zip(thread_cpu_s())
         .map(|(a, b)| (b - a) * 1.0e6 / steps as f64);
-    (wall, cpu, best, s.check(), s.object_x_span_m())
+    (wall, cpu, best, s.check(), s.object_x_span_m(), digest(&s))
 }
 
 fn main() {
@@ -111,9 +140,10 @@ fn main() {
         let best = rs.iter().map(|r| r.2).fold(f64::INFINITY, f64::min);
         let ok = rs.iter().find_map(|r| r.3.clone().err());
         let span = rs.iter().map(|r| r.4).fold(f64::INFINITY, f64::min);
+        let digest = format!("{:016x}", rs[0].5);
         let list: Vec<String> = rs.iter().map(|r| format!("{:.2}", r.0)).collect();
         println!(
-            "{{\"scene\": \"{}\", \"seconds\": {seconds}, \"runs\": {runs}, \"us_per_step\": [{}], \"min_us\": {:.2}, \"median_us\": {:.2}, \"cpu_us_per_step_min\": {cpu}, \"best_100_us\": {best:.2}, \"object_x_span_m\": {span:.4}, \"ok\": {}}}",
+            "{{\"scene\": \"{}\", \"seconds\": {seconds}, \"runs\": {runs}, \"us_per_step\": [{}], \"min_us\": {:.2}, \"median_us\": {:.2}, \"cpu_us_per_step_min\": {cpu}, \"best_100_us\": {best:.2}, \"object_x_span_m\": {span:.4}, \"state_digest\": \"{digest}\", \"ok\": {}}}",
             scene.name(),
             list.join(", "),
             wall[0],
