@@ -7,7 +7,8 @@ Each round runs, one after the other: every haul build's `step_cost --runs 1 --s
 four scenes, sim/src/scenes.rs, each from a fresh world), then every MuJoCo model of
 build_mjcf.py for S simulated seconds from the half-sitting keyframe (`mj_step(m, d, nstep)`, the
 loop in C, one thread). A load change on the shared machine thus hits every entry of a round.
-µs per step = wall time of the whole run / steps; the table gives min / median over the rounds.
+µs per step = wall time (and the stepping thread's CPU time) of the whole run / steps; the
+tables give min / median over the rounds.
 Raw results: OUT/results.json; the table: OUT/table.md (and stdout).
 """
 import argparse, json, os, platform, statistics, subprocess, sys, time
@@ -87,23 +88,26 @@ def main():
         print(f'round {r + 1}/{a.rounds} done, load {load()}', file=sys.stderr, flush=True)
     load_after = load()
 
-    def haul_us(label, scene):
-        return [j['min_us'] for j in haul_res[label].get(scene, [])]
+    def haul_us(label, scene, key):
+        return [j[key] for j in haul_res[label].get(scene, [])]
 
-    def mj_us(n):
-        return [x['us_per_step'] for x in mj_res[n]] if n else []
+    def mj_us(n, key):
+        return [x[key] for x in mj_res[n]] if n else []
 
-    head = '| scene | ' + ' | '.join(f'haul {label}' for label, _ in hauls) + \
-           ' | MuJoCo | MuJoCo + haul\'s sensors | haul / MuJoCo+sensors (min) |'
-    lines = [head, '|' + '---|' * (len(hauls) + 4)]
-    for scene, mj, mjs, what in ROWS:
-        cells = [fmt(haul_us(label, scene)) for label, _ in hauls]
-        ratio = '—'
-        h0 = haul_us(hauls[0][0], scene)
-        if mjs and h0:
-            ratio = f'{min(h0) / min(mj_us(mjs)):.1f}x'
-        lines.append(f'| {what} (`{scene}`) | ' + ' | '.join(cells) +
-                     f' | {fmt(mj_us(mj))} | {fmt(mj_us(mjs))} | {ratio} |')
+    def table(hkey, mkey):
+        head = '| scene | ' + ' | '.join(f'haul {label}' for label, _ in hauls) + \
+               ' | MuJoCo | MuJoCo + haul\'s sensors | haul / MuJoCo+sensors (min) |'
+        lines = [head, '|' + '---|' * (len(hauls) + 4)]
+        for scene, mj, mjs, what in ROWS:
+            cells = [fmt(haul_us(label, scene, hkey)) for label, _ in hauls]
+            ratio = '—'
+            h0 = haul_us(hauls[0][0], scene, hkey)
+            if mjs and h0:
+                ratio = f'{min(h0) / min(mj_us(mjs, mkey)):.1f}x'
+            lines.append(f'| {what} (`{scene}`) | ' + ' | '.join(cells) +
+                         f' | {fmt(mj_us(mj, mkey))} | {fmt(mj_us(mjs, mkey))} | {ratio} |')
+        return '\n'.join(lines)
+
     checks = []
     for label, _ in hauls:
         for scene, runs in haul_res[label].items():
@@ -114,13 +118,15 @@ def main():
         z = min(x['waist_z_end_m'] for x in runs)
         if z < 0.5:
             checks.append(f'MuJoCo {n}: waist at {z:.3f} m, fell')
-    settings = (f'µs per 1 ms step, min / median over {a.rounds} interleaved rounds of {a.seconds:g} s '
+    settings = (f'µs per 1 ms step (wall time, then CPU time), min / median over {a.rounds} interleaved rounds of {a.seconds:g} s '
                 f'simulated each (f64, one thread). MuJoCo {mujoco.__version__} (`mj_step` with nstep, '
                 f'Newton, 100 iterations, Euler); haul `sim/examples/step_cost` (release, every sensor '
                 f'measured each step). {os.cpu_count()} cores ({cpu_model()}), load average '
                 f'{load_before} before, {load_after} after. '
                 f'{time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())}.')
-    table = '\n'.join(lines) + '\n\n' + settings + '\n'
+    table = ('Wall time:\n\n' + table('min_us', 'us_per_step') + '\n\nCPU time of the stepping thread '
+             '(what a loaded machine disturbs less):\n\n' + table('cpu_min_us', 'cpu_us_per_step') +
+             '\n\n' + settings + '\n')
     if checks:
         table += '\n**Checks failed:** ' + '; '.join(checks) + '\n'
     os.makedirs(a.out, exist_ok=True)

@@ -8,7 +8,8 @@
 //!
 //! * `us_per_step`: per run, wall time of the whole run / steps (the world's construction and
 //!   the grasp step are not timed), with `min_us` and `median_us` over the runs;
-//! * `cpu_us_per_step_min`: the same from the thread's CPU time (less disturbed by other jobs);
+//! * `cpu_us_per_step`: the same from the thread's CPU time (less disturbed by other jobs on a
+//!   shared machine), with `cpu_min_us` and `cpu_median_us`;
 //! * `best_100_us`: the cheapest batch of 100 consecutive steps over all runs;
 //! * `object_x_span_m`: how far the object's x ranged (least over the runs; pushing: ~0.06);
 //! * `state_digest`: a hash of the final state's bits (first run; every run of a scene is the
@@ -26,18 +27,23 @@ fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
-/// This thread's CPU time, s (Linux `/proc/thread-self/stat`: utime + stime, clock ticks).
+/// This thread's CPU time, s: Linux `/proc/thread-self/schedstat` (time on the CPU, ns), or
+/// `/proc/thread-self/stat` (utime + stime, 10 ms ticks) without scheduler statistics.
 fn thread_cpu_s() -> Option<f64> {
+    if let Ok(s) = std::fs::read_to_string("/proc/thread-self/schedstat")
+        && let Some(ns) = s
+            .split_whitespace()
+            .next()
+            .and_then(|v| v.parse::<f64>().ok())
+    {
+        return Some(ns * 1.0e-9);
+    }
     let stat = std::fs::read_to_string("/proc/thread-self/stat").ok()?;
     let rest = &stat[stat.rfind(')')? + 2..];
     let f: Vec<&str> = rest.split_whitespace().collect();
     let ticks: f64 = f.get(11)?.parse::<f64>().ok()? + f.get(12)?.parse::<f64>().ok()?;
     Some(ticks / 100.0)
 }
-
-/// One run's result: wall µs per step, CPU µs per step, cheapest 100-step batch µs per step, the
-/// scene's check, the object's x span (m), the final state's digest.
-type Run = (f64, Option<f64>, f64, Result<(), String>, f64, u64);
 
 /// FNV-1a over the bits of the final state (joint angles and velocities, waist pose, object
 /// pose): equal digests mean bit-identical runs (to compare two builds of the vendored rapier).
@@ -65,6 +71,10 @@ fn digest(s: &haul_sim::SceneRun) -> u64 {
             .fold(h, |h, b| (h ^ u64::from(*b)).wrapping_mul(0x0100_0000_01b3))
     })
 }
+
+/// One run's result: wall µs per step, CPU µs per step, cheapest 100-step batch µs per step, the
+/// scene's check, the object's x span (m), the final state's digest.
+type Run = (f64, Option<f64>, f64, Result<(), String>, f64, u64);
 
 /// One run of `scene` for `seconds` of simulated time.
 fn run(scene: Scene, seconds: f64) -> Run {
@@ -132,22 +142,29 @@ fn main() {
     for (scene, rs) in scenes.iter().zip(&results) {
         let mut wall: Vec<f64> = rs.iter().map(|r| r.0).collect();
         wall.sort_by(f64::total_cmp);
-        let cpu = rs
-            .iter()
-            .filter_map(|r| r.1)
-            .min_by(f64::total_cmp)
-            .map_or("null".to_string(), |c| format!("{c:.2}"));
+        let mut cpu: Vec<f64> = rs.iter().filter_map(|r| r.1).collect();
+        cpu.sort_by(f64::total_cmp);
+        let cpu_list: Vec<String> = cpu.iter().map(|c| format!("{c:.2}")).collect();
+        let (cpu_min, cpu_med) = if cpu.is_empty() {
+            ("null".to_string(), "null".to_string())
+        } else {
+            (
+                format!("{:.2}", cpu[0]),
+                format!("{:.2}", cpu[cpu.len() / 2]),
+            )
+        };
         let best = rs.iter().map(|r| r.2).fold(f64::INFINITY, f64::min);
         let ok = rs.iter().find_map(|r| r.3.clone().err());
         let span = rs.iter().map(|r| r.4).fold(f64::INFINITY, f64::min);
         let digest = format!("{:016x}", rs[0].5);
         let list: Vec<String> = rs.iter().map(|r| format!("{:.2}", r.0)).collect();
         println!(
-            "{{\"scene\": \"{}\", \"seconds\": {seconds}, \"runs\": {runs}, \"us_per_step\": [{}], \"min_us\": {:.2}, \"median_us\": {:.2}, \"cpu_us_per_step_min\": {cpu}, \"best_100_us\": {best:.2}, \"object_x_span_m\": {span:.4}, \"state_digest\": \"{digest}\", \"ok\": {}}}",
+            "{{\"scene\": \"{}\", \"seconds\": {seconds}, \"runs\": {runs}, \"us_per_step\": [{}], \"min_us\": {:.2}, \"median_us\": {:.2}, \"cpu_us_per_step\": [{}], \"cpu_min_us\": {cpu_min}, \"cpu_median_us\": {cpu_med}, \"best_100_us\": {best:.2}, \"object_x_span_m\": {span:.4}, \"state_digest\": \"{digest}\", \"ok\": {}}}",
             scene.name(),
             list.join(", "),
             wall[0],
             wall[wall.len() / 2],
+            cpu_list.join(", "),
             ok.map_or("true".to_string(), |e| format!("{e:?}")),
         );
     }

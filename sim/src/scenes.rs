@@ -181,7 +181,8 @@ impl SceneRun {
 
     /// That the scene stayed what it is meant to be: the robot standing, the object held where
     /// it is held, and, pushing, the box slid back and forth (its x spanned at least 4 cm of
-    /// the 6 cm the hands swing, over the samples taken) without tipping (tilt under 0.05 rad).
+    /// the 6 cm the hands swing, over the samples taken, once 1.5 s have run: a forward and a
+    /// backward extreme) without tipping (tilt under 0.05 rad).
     pub fn check(&self) -> Result<(), String> {
         let truth = self.world.ground_truth();
         if truth.fell {
@@ -203,7 +204,7 @@ impl SceneRun {
                         "pushing_20kg: the box tilted {:.3} rad",
                         o.tilt_rad
                     ))
-                } else if span.is_finite() && span < 0.04 {
+                } else if self.world.time_s() >= 1.5 && span.is_finite() && span < 0.04 {
                     Err(format!("pushing_20kg: the box moved {span:.4} m only"))
                 } else {
                     Ok(())
