@@ -5,8 +5,8 @@ writes OUT_DIR/hrp2_stand.xml, hrp2_stand_sensors.xml, hrp2_stand_box20.xml and
 hrp2_stand_box20_sensors.xml (and hrp2_raw.xml, MuJoCo's import before the edits) and prints one
 JSON line per model (sizes, mass).
 
-Adapted from the project's yardstick material (../shared/perf/build_mjcf.py beside the checkout). Edits on the imported
-MJCF, to match haul's sim (sim/src/robot/{servo,build,pose}.rs, sim/src/world.rs,
+Adapted from the project's yardstick material (../shared/perf/build_mjcf.py beside the
+checkout). Edits on the imported MJCF, to match haul's sim (sim/src/robot/{servo,build,pose}.rs, sim/src/world.rs,
 sim/src/scenes.rs):
   * timestep 0.001 s, gravity 9.81, f64 (MuJoCo's only precision), solver/cone/iterations left at
     MuJoCo defaults (Newton, pyramidal cone, 100 iterations, tol 1e-8), Euler integrator.
