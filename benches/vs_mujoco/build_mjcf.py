@@ -6,8 +6,8 @@ hrp2_stand_box20_sensors.xml (and hrp2_raw.xml, MuJoCo's import before the edits
 JSON line per model (sizes, mass).
 
 Adapted from the project's yardstick material (../shared/perf/build_mjcf.py beside the
-checkout). Edits on the imported MJCF, to match haul's sim (sim/src/robot/{servo,build,pose}.rs, sim/src/world.rs,
-sim/src/scenes.rs):
+checkout). Edits on the imported MJCF, to match haul's sim (sim/src/robot/{servo,build,pose}.rs,
+sim/src/world.rs, sim/src/scenes.rs):
   * timestep 0.001 s, gravity 9.81, f64 (MuJoCo's only precision), solver/cone/iterations left at
     MuJoCo defaults (Newton, pyramidal cone, 100 iterations, tol 1e-8), Euler integrator.
   * floor plane, friction 1 (haul: floor 1 x robot 1, product rule).
