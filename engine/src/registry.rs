@@ -7,6 +7,7 @@ use crate::leaf::{Leaf, TickCtx};
 use crate::names::is_snake_case;
 use crate::ports::{PortIndex, PortSpec};
 use crate::status::Status;
+use crate::value::PortType;
 
 /// What kind of leaf a registered node is (for `--list-nodes` and DOT shapes).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -189,6 +190,26 @@ impl<C: 'static> Registry<C> {
     /// The spec of a registered leaf.
     pub fn find(&self, name: &str) -> Option<&LeafSpec> {
         self.entries.iter().map(|(s, _)| s).find(|s| s.name == name)
+    }
+
+    /// Restricts every registered leaf's string input port named `port` to `values`: the
+    /// port's type becomes `enum(values)`, so a literal that is not one of them is a located
+    /// load error with the closest value suggested (a name known only at run time, such as
+    /// the strategies found in a directory). Returns how many ports were restricted.
+    pub fn restrict_string_inputs(&mut self, port: &str, values: &'static [&'static str]) -> usize {
+        let mut n = 0;
+        for (spec, _) in &mut self.entries {
+            for p in &mut spec.ports {
+                if p.name == port
+                    && p.dir == crate::ports::PortDir::In
+                    && matches!(p.ty, PortType::String | PortType::Enum(_))
+                {
+                    p.ty = PortType::Enum(values);
+                    n += 1;
+                }
+            }
+        }
+        n
     }
 
     pub(crate) fn index_of(&self, name: &str) -> Option<usize> {

@@ -198,6 +198,8 @@ pub(crate) struct NodeMeta {
     pub(crate) path: Rc<str>,
     pub(crate) depth: u32,
     pub(crate) loc: Loc,
+    /// For a `subtree` node, the name of the tree it expands (shown by `to_dot`).
+    pub(crate) tree_name: Option<Rc<str>>,
 }
 
 /// A runnable behaviour tree over user context `C`. Build one with [`crate::Loader`].

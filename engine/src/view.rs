@@ -91,6 +91,9 @@ impl<C> Tree<C> {
                 _ => "ellipse",
             };
             let mut label = m.type_name.to_string();
+            if let Some(t) = &m.tree_name {
+                label.push_str(&format!(" {t}"));
+            }
             if let Some(n) = &m.name {
                 label.push_str(&format!("\\n{n}"));
             }

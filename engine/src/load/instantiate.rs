@@ -196,6 +196,7 @@ impl<'a, C: 'static> Instantiator<'a, C> {
             path: path.clone(),
             depth,
             loc: d.loc.clone(),
+            tree_name: None,
         });
         if self.nodes.len() > MAX_NODES {
             if !self.too_big {
@@ -230,6 +231,7 @@ impl<'a, C: 'static> Instantiator<'a, C> {
                 let Some(def) = self.defs.get(tree) else {
                     return id;
                 };
+                self.meta[id as usize].tree_name = Some(Rc::from(tree.as_ref()));
                 let inner = self.scopes.len();
                 self.scopes.push(Scope {
                     prefix: path.to_string(),

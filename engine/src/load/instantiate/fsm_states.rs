@@ -36,6 +36,7 @@ impl<C: 'static> Instantiator<'_, C> {
                 path: spath.clone(),
                 depth: depth + 1,
                 loc: st.loc.clone(),
+                tree_name: None,
             });
             self.children[id as usize].push(sid);
             let seg = child
