@@ -10,7 +10,7 @@ use clap::Parser;
 use haul_engine::{Loader, Registry, Status};
 
 use crate::plot::existing_figure_files;
-use crate::runner::{RunOptions, run};
+use crate::runner::{RunOptions, render_text, run};
 use crate::world::{World, WorldHook};
 
 const AFTER_HELP: &str = "\
@@ -18,28 +18,45 @@ Examples:
   bt-run trees/examples/hello.yaml
   bt-run trees/examples/hello.yaml --json --trace /tmp/hello.jsonl
   bt-run trees/carry.yaml --object drawer --seed 7 --max-time 120
+  bt-run trees/carry.yaml --object drawer.yaml          # a catalog file name works too
+  bt-run trees/carry.yaml --object tests/objects/tip_ahead.yaml   # ... and any object file
   bt-run trees/carry.yaml --object garbage_box --plot /tmp/figs
   bt-run trees/decide.yaml --object pc_case --json      # decide only (probes), no execution
   bt-run trees/tumble.yaml --object panel               # tumbling, a YAML-only strategy
+  bt-run trees/examples/key_motion_push.yaml --object drawer   # a key motion of your own
+  bt-run --list-objects                                 # the catalog, with expected strategies
+  bt-run --list-strategies                              # the strategies, priorities, probes
   bt-run --list-nodes
-  bt-run trees/examples/hello.yaml --dot | dot -Tsvg > hello.svg
+  bt-run trees/carry.yaml --dot | dot -Tsvg > carry.svg # draws the tree; no --object needed
+  bt-run /any/where/haul/trees/carry.yaml --object drawer   # data found from the tree's repository
+  bt-run my_tree.yaml --root ~/haul --object drawer     # ... or from --root DIR (or HAUL_ROOT)
+  bt-run trees/carry.yaml --strategies ~/my_strategies --object drawer
   bt-run trees/examples/hello.xml                       # BehaviorTree.CPP v4 XML in
   bt-run trees/carry.yaml --to-xml /tmp/carry.xml       # ... and out (Groot2 opens it)
   bt-run trees/examples/carry_fsm.yaml --check          # load and check only
 
 Trees live in trees/ (trees/carry.yaml, trees/strategies/, trees/examples/); the format is
-described in docs/tree-authoring.md and the trace in docs/trace-format.md. Objects live in
-objects/ (a `kinematic:` part the robot knows, a `physical:` part only the simulator reads,
-which may script disturbances: `disturbances: [{push: {start_s, duration_s, force_n, point_m}},
-{add_mass: {at_s, mass_kg, point_m}}]`). The last line on
-stdout is the summary (one JSON object with --json). RUST_LOG=haul_engine=trace prints every
-status change and blackboard write on stderr.
+described in docs/tree-authoring.md (with every field of a strategy file) and the trace in
+docs/trace-format.md. Objects live in objects/ (a `kinematic:` part the robot knows, a
+`physical:` part only the simulator reads, which may script disturbances: `disturbances:
+[{push: {start_s, duration_s, force_n, point_m}}, {add_mass: {at_s, mass_kg, point_m}}]`).
+
+Data (robots/, objects/, trees/strategies/) comes from --root DIR, else HAUL_ROOT, else the
+first folder at or above the tree file that has robots/ and objects/, else the current folder;
+bt-run names the one it used on stderr and in --json (`data_root`, `data_root_from`).
+
+Output: a few `label: value` lines (strategy and the probes that decided it, what was
+executed, how far the object moved and was raised, time), then the last line, `SUCCESS: WHY`
+or `FAILURE: WHY` (on a failure WHY starts with the mission's reason). With --json the last
+line is one JSON object instead (README, \"The JSON summary\"). RUST_LOG=haul_engine=trace
+prints every status change and blackboard write on stderr.
 
 Exit codes:
   0  the tree succeeded
   1  the tree failed (or was halted at --max-time, or the robot fell)
-  2  bad input: unreadable or invalid tree, bad option, trace or figure file already exists,
-     figures that cannot be written";
+  2  bad input: unreadable or invalid tree, object or strategy file, unknown object or
+     strategy name, bad option, trace or figure file already exists, figures that cannot
+     be written";
 
 /// Runs a haul mission tree (YAML behaviour tree) in simulation time.
 #[derive(Parser, Debug)]
@@ -48,12 +65,28 @@ pub struct Args {
     /// The tree file: YAML, or BehaviorTree.CPP v4 XML (`.xml`). Not needed with --list-nodes.
     #[arg(
         value_name = "TREE.yaml|TREE.xml",
-        required_unless_present = "list_nodes"
+        required_unless_present_any = ["list_nodes", "list_objects", "list_strategies"]
     )]
     pub tree: Option<PathBuf>,
-    /// Object to carry: a catalog name (e.g. drawer) or a path; passed to the simulator.
+    /// Object to carry: a catalog name (drawer), a catalog file name (drawer.yaml) or a path
+    /// to an object file; `--list-objects` lists the catalog.
     #[arg(long, value_name = "NAME|PATH")]
     pub object: Option<String>,
+    /// The data root (robots/, objects/, trees/strategies/); by default HAUL_ROOT, else the
+    /// tree file's repository, else the current folder.
+    #[arg(long, value_name = "DIR")]
+    pub root: Option<PathBuf>,
+    /// Read the strategies from DIR (every *.yaml file) instead of the data root's
+    /// trees/strategies/.
+    #[arg(long, value_name = "DIR")]
+    pub strategies: Option<PathBuf>,
+    /// Print the object catalog (name, the strategy its statics predict, description) and exit.
+    #[arg(long)]
+    pub list_objects: bool,
+    /// Print the strategies (name, priority, the probe verdict that proves each, grasp rule,
+    /// motion) and exit.
+    #[arg(long)]
+    pub list_strategies: bool,
     /// Write every status change and blackboard write as JSON lines to FILE.
     #[arg(long, value_name = "FILE")]
     pub trace: Option<PathBuf>,
@@ -72,7 +105,8 @@ pub struct Args {
     /// Print the summary as one JSON object.
     #[arg(long)]
     pub json: bool,
-    /// Print the tree as Graphviz DOT and exit without running it.
+    /// Print the tree as Graphviz DOT and exit without running it (no --object needed;
+    /// subtree nodes show their tree's name).
     #[arg(long)]
     pub dot: bool,
     /// Load and check the tree (every error, located), print a one-line summary, and exit
@@ -87,8 +121,9 @@ pub struct Args {
     /// Print every node type with its ports and docs, and exit.
     #[arg(long)]
     pub list_nodes: bool,
-    /// Simulation-time cap, s: the tree is halted and the run fails past it.
-    #[arg(long, value_name = "SECONDS", default_value_t = 300.0)]
+    /// Simulation-time cap, s (a finite number > 0): the tree is halted and the run fails past it.
+    #[arg(long, value_name = "SECONDS", default_value_t = 300.0,
+          allow_negative_numbers = true, value_parser = parse_max_time)]
     pub max_time: f64,
     /// Seed for the simulator's randomness: the sensor noise and biases of --noise.
     #[arg(long, value_name = "N", default_value_t = 0)]
@@ -98,6 +133,21 @@ pub struct Args {
     /// see ../shared/hrp2/FACTS.md). Without it every sensor is exact. Needs --object.
     #[arg(long)]
     pub noise: bool,
+}
+
+/// `--max-time`: a finite number of seconds > 0.
+fn parse_max_time(s: &str) -> Result<f64, String> {
+    let v: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("`{s}` is not a number of seconds"))?;
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(format!(
+            "the simulation-time cap must be a finite number of seconds > 0 (e.g. 120), got {s}"
+        ))
+    }
 }
 
 fn bad_input(msg: impl std::fmt::Display) -> ExitCode {
@@ -123,18 +173,32 @@ pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
     let wall = Instant::now();
     let mut registry: Registry<H::Ctx> = Registry::new();
     if let Err(e) = hook.register(&mut registry) {
-        return bad_input(format!("leaf registration failed: {e}"));
+        return bad_input(e);
     }
     if args.list_nodes {
         print!("{}", registry.describe());
         return ExitCode::SUCCESS;
     }
+    for (asked, list) in [
+        (args.list_objects, hook.list_objects()),
+        (args.list_strategies, hook.list_strategies()),
+    ] {
+        if asked {
+            return match list {
+                Ok(text) => {
+                    print!("{text}");
+                    ExitCode::SUCCESS
+                }
+                Err(e) => bad_input(e),
+            };
+        }
+    }
     let Some(tree_path) = &args.tree else {
         return bad_input("no tree file given");
     };
-    if !(args.max_time.is_finite() && args.max_time >= 0.0) {
+    if !(args.max_time.is_finite() && args.max_time > 0.0) {
         return bad_input(format!(
-            "--max-time must be a finite number of seconds >= 0, got {}",
+            "--max-time must be a finite number of seconds > 0, got {}",
             args.max_time
         ));
     }
@@ -185,6 +249,11 @@ pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
             ));
         }
     }
+    let object = match args.object.as_deref().map(|o| hook.resolve_object(o)) {
+        None => None,
+        Some(Ok(o)) => Some(o),
+        Some(Err(e)) => return bad_input(e),
+    };
     if args.object.is_some() && !hook.has_simulator() {
         eprintln!(
             "bt-run: warning: this build has no simulator; --object is ignored and only built-in nodes exist"
@@ -215,7 +284,7 @@ pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
             }
         }
     };
-    let mut world = match hook.make_world(args.object.as_deref(), args.seed) {
+    let mut world = match hook.make_world(object.as_deref(), args.seed) {
         Ok(w) => w,
         Err(e) => return bad_input(format!("cannot build the world: {e}")),
     };
@@ -266,18 +335,26 @@ pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
                     .map_or(serde_json::Value::Null, |o| serde_json::json!(o)),
             );
             m.insert("seed".into(), serde_json::json!(args.seed));
+            for (k, v) in hook.summary_fields() {
+                m.insert(k, v);
+            }
             m.insert("noise".into(), serde_json::json!(args.noise));
             if let Some(p) = &plots {
                 let names: Vec<String> = p.iter().map(|f| f.display().to_string()).collect();
                 m.insert("plots".into(), serde_json::json!(names));
             }
         }
+        crate::precision::round_summary(&mut j);
         println!("{j}");
     } else {
+        let mut items = outcome.summary_items(wall_s);
         for p in plots.iter().flatten() {
-            println!("figure: {}", p.display());
+            items.push(("figure", p.display().to_string()));
         }
-        println!("{}", outcome.to_line(wall_s));
+        if let Some(t) = &args.trace {
+            items.push(("trace", t.display().to_string()));
+        }
+        println!("{}", render_text(&items, &outcome.to_line()));
     }
     if plot_failed {
         ExitCode::from(2)

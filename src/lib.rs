@@ -8,12 +8,16 @@
 //!   controllers use (the only place that sees both `haul-sim` and `haul-behaviors`).
 //! - [`sim_world`]: that simulated robot, its controller and the robot leaves as a world for
 //!   the runner (`bt-run --object`).
+//! - [`data`]: where `bt-run` finds its data (the data root, strategies, the object catalog).
+//! - [`precision`]: the JSON summary's rounding, by unit.
 //! - [`sweep`]: the `sweep` tool, decisions on random objects judged by statics.
 
 #![warn(missing_docs)]
 
 pub mod cli;
+pub mod data;
 pub mod plot;
+pub mod precision;
 pub mod runner;
 pub mod sim_robot;
 pub mod sim_world;

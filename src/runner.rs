@@ -188,21 +188,159 @@ impl Outcome {
         Json::Object(m)
     }
 
-    /// The one-line human summary.
-    pub fn to_line(&self, wall_time_s: f64) -> String {
-        format!(
-            "{} strategy={} sim_time_s={:.3} ticks={} fell={} wall_time_s={:.3} ({})",
-            if self.status == Status::Success {
-                "SUCCESS"
-            } else {
-                "FAILURE"
-            },
-            self.strategy.as_deref().unwrap_or("null"),
-            self.sim_time_s,
-            self.ticks,
-            self.fell,
-            wall_time_s,
-            self.reason
-        )
+    /// The human summary's items, `(label, value)`, in print order; an item with nothing to
+    /// say is left out (never `null` or empty). New items are one line each here.
+    pub fn summary_items(&self, wall_time_s: f64) -> Vec<SummaryItem> {
+        let mut items: Vec<SummaryItem> = Vec::new();
+        if let Some(s) = self.decided() {
+            items.push(("strategy", s));
+        }
+        if let Some(e) = self.executed() {
+            items.push(("executed", e));
+        }
+        if let Some(o) = self.object_motion() {
+            items.push(("object", o));
+        }
+        items.push((
+            "time",
+            format!(
+                "{:.2} s simulated in {} ticks, {:.1} s wall",
+                self.sim_time_s, self.ticks, wall_time_s
+            ),
+        ));
+        items
     }
+
+    /// The last line of the human summary, stable for scripts: `SUCCESS: WHY` or
+    /// `FAILURE: WHY`, where WHY on a failure starts with the mission's own reason (the
+    /// failing leaf's note, e.g. `mission_failure`'s "still everywhere: ...") when there is one.
+    pub fn to_line(&self) -> String {
+        if self.status == Status::Success {
+            return format!("SUCCESS: {}", self.reason);
+        }
+        match self.failure_cause() {
+            Some((t, cause)) => format!("FAILURE: {cause} (at {t} s); {}", self.reason),
+            None => format!("FAILURE: {}", self.reason),
+        }
+    }
+
+    /// The human summary: one `label: value` line per item, then [`Outcome::to_line`].
+    pub fn to_text(&self, wall_time_s: f64) -> String {
+        render_text(&self.summary_items(wall_time_s), &self.to_line())
+    }
+
+    /// The world's notes as `(time, text)` (`"12.34 s: leaf: text"` in the report).
+    fn notes(&self) -> Vec<(&str, &str)> {
+        let Some(Json::Array(notes)) = self.extra.get("notes") else {
+            return Vec::new();
+        };
+        notes
+            .iter()
+            .filter_map(Json::as_str)
+            .map(|n| n.split_once(" s: ").unwrap_or(("?", n)))
+            .collect()
+    }
+
+    /// On a failure: the note that says why (the last `mission_failure` note, else the last
+    /// note of all).
+    fn failure_cause(&self) -> Option<(&str, &str)> {
+        let notes = self.notes();
+        let pick = notes
+            .iter()
+            .rev()
+            .find(|(_, n)| n.starts_with("mission_failure: "))
+            .or(notes.last())?;
+        Some((
+            pick.0,
+            pick.1.strip_prefix("mission_failure: ").unwrap_or(pick.1),
+        ))
+    }
+
+    /// `push, proved by tilt_slide = slide at 13.71 s (...)`, from `{strategy}` and the SPO
+    /// verdicts.
+    fn decided(&self) -> Option<String> {
+        let verdicts: Vec<String> = match self.extra.get("spo") {
+            Some(Json::Array(v)) => v
+                .iter()
+                .map(|e| {
+                    let mut s = format!(
+                        "{} = {} at {:.2} s",
+                        e["probe"].as_str().unwrap_or("?"),
+                        e["verdict"].as_str().unwrap_or("?"),
+                        e["time_s"].as_f64().unwrap_or(f64::NAN)
+                    );
+                    if let (Some(ev), Some(l)) = (e["event"].as_str(), e["latency_s"].as_f64()) {
+                        s.push_str(&format!(", {l:.2} s after the {ev} began"));
+                    }
+                    s
+                })
+                .collect(),
+            _ => Vec::new(),
+        };
+        let probes = (!verdicts.is_empty()).then(|| format!("probes: {}", verdicts.join("; ")));
+        match (&self.strategy, probes) {
+            (Some(s), Some(p)) => Some(format!("{s} ({p})")),
+            (Some(s), None) => Some(s.clone()),
+            (None, Some(p)) => Some(format!("none proved ({p})")),
+            (None, None) => None,
+        }
+    }
+
+    /// The last `execute_strategy` note, without the object's believed pose.
+    fn executed(&self) -> Option<String> {
+        let notes = self.notes();
+        let (_, n) = notes
+            .iter()
+            .rev()
+            .find(|(_, n)| n.starts_with("execute_strategy: "))?;
+        let n = n.strip_prefix("execute_strategy: ").unwrap_or(n);
+        let cut = [", object believed", "; object believed"]
+            .iter()
+            .filter_map(|p| n.find(p))
+            .min()
+            .unwrap_or(n.len());
+        Some(n[..cut].to_string())
+    }
+
+    /// `moved 0.187 m (x +0.187, y +0.000, z -0.000 m), tilted 0.0 deg, raised at most 0.0 mm`.
+    fn object_motion(&self) -> Option<String> {
+        let d: Vec<f64> = self
+            .extra
+            .get("object_displacement_m")?
+            .as_array()?
+            .iter()
+            .filter_map(Json::as_f64)
+            .collect();
+        let [x, y, z] = d[..] else { return None };
+        let mut s = format!(
+            "moved {:.3} m (x {x:+.3}, y {y:+.3}, z {z:+.3} m)",
+            x.hypot(y)
+        );
+        if let Some(t) = self.extra.get("object_tilt_deg").and_then(Json::as_f64) {
+            s.push_str(&format!(", tilted {t:.1} deg"));
+        }
+        if let Some(l) = self.extra.get("object_max_lift_m").and_then(Json::as_f64) {
+            s.push_str(&format!(", raised at most {:.1} mm", 1000.0 * l));
+        }
+        if let Some(l) = self.extra.get("object_lift_m").and_then(Json::as_f64)
+            && l > 0.0005
+        {
+            s.push_str(&format!(" ({:.1} mm at the end)", 1000.0 * l));
+        }
+        Some(s)
+    }
+}
+
+/// One item of the human summary: a label and its value in words.
+pub type SummaryItem = (&'static str, String);
+
+/// `label: value` lines, aligned, then `last`.
+pub fn render_text(items: &[SummaryItem], last: &str) -> String {
+    let width = items.iter().map(|(l, _)| l.len()).max().unwrap_or(0) + 1;
+    let mut out = String::new();
+    for (label, value) in items {
+        out.push_str(&format!("{:<width$} {value}\n", format!("{label}:")));
+    }
+    out.push_str(last);
+    out
 }

@@ -20,30 +20,54 @@ use haul_behaviors::leaves::context::{MissionConfig, MissionContext};
 use haul_behaviors::model::RobotModel;
 use haul_behaviors::registry::register_robot_leaves;
 use haul_behaviors::robot_io::Robot;
-use haul_behaviors::strategy::StrategySet;
 use haul_engine::{Registry, RegistryError};
 use haul_sim::{ObjectSource, ObjectTruth, World as SimWorldState, WorldConfig};
 use nalgebra::{Isometry3, Vector3};
 use serde_json::{Map, Value, json};
 
+use crate::data::{
+    DataRoot, LoadedStrategies, RootSource, list_objects, list_strategies, load_strategies,
+    resolve_object,
+};
 use crate::sim_robot::SimRobot;
 use crate::world::{World, WorldHook};
 
-/// Builds simulated worlds for robot trees, from a haul checkout at `root` (where `robots/`,
-/// `objects/` and `trees/strategies/` are).
+/// Builds simulated worlds for robot trees, from a haul data root at `root` (where `robots/`
+/// and `objects/` are) and a strategy folder (by default `root/trees/strategies/`).
 #[derive(Clone, Debug)]
 pub struct SimHook {
     root: PathBuf,
+    root_source: Option<RootSource>,
+    strategies_dir: PathBuf,
     noise: bool,
 }
 
 impl SimHook {
-    /// A hook for the checkout at `root`, with exact sensors.
+    /// A hook for the data root at `root`, with exact sensors and the strategies of
+    /// `root/trees/strategies/`.
     pub fn new(root: impl Into<PathBuf>) -> Self {
+        let root = root.into();
         SimHook {
-            root: root.into(),
+            strategies_dir: root.join("trees/strategies"),
+            root,
+            root_source: None,
             noise: false,
         }
+    }
+
+    /// A hook for a data root found by [`crate::data::find_data_root`] (the summary says which
+    /// rule found it).
+    pub fn for_data_root(root: &DataRoot) -> Self {
+        SimHook {
+            root_source: Some(root.source),
+            ..SimHook::new(&root.dir)
+        }
+    }
+
+    /// Reads the strategies from `dir` instead (`bt-run --strategies DIR`).
+    pub fn with_strategies_dir(mut self, dir: impl Into<PathBuf>) -> Self {
+        self.strategies_dir = dir.into();
+        self
     }
 
     /// With `on`, every world it builds has HRP-2-class sensor noise and biases drawn from the
@@ -51,6 +75,20 @@ impl SimHook {
     pub fn with_noise(mut self, on: bool) -> Self {
         self.noise = on;
         self
+    }
+
+    /// The data root.
+    pub fn root(&self) -> &Path {
+        &self.root
+    }
+
+    fn objects_dir(&self) -> PathBuf {
+        self.root.join("objects")
+    }
+
+    /// The strategy folder, loaded (every error names its file).
+    pub fn strategies(&self) -> Result<LoadedStrategies, String> {
+        load_strategies(&self.strategies_dir)
     }
 }
 
@@ -262,11 +300,12 @@ fn object_source(object: &str) -> ObjectSource {
     }
 }
 
-fn build(root: &Path, object: &str, seed: u64, noise: bool) -> Result<SimWorld, String> {
+fn build(hook: &SimHook, object: &str, seed: u64) -> Result<SimWorld, String> {
+    let (root, noise) = (hook.root.as_path(), hook.noise);
     let urdf = root.join("robots/hrp2/hrp2.urdf");
     if !urdf.is_file() {
         return Err(format!(
-            "no robot description at {} (run bt-run from the haul repository root)",
+            "no robot description at {} (give the haul data root with --root DIR or HAUL_ROOT)",
             urdf.display()
         ));
     }
@@ -277,7 +316,7 @@ fn build(root: &Path, object: &str, seed: u64, noise: bool) -> Result<SimWorld, 
         config.noise = haul_sim::SensorNoise::hrp2_class(seed);
     }
     let robot = SimRobot::new(SimWorldState::new(config).map_err(|e| e.to_string())?);
-    let model = Arc::new(RobotModel::from_urdf_file(&urdf).map_err(|e| format!("{e:?}"))?);
+    let model = Arc::new(RobotModel::from_urdf_file(&urdf).map_err(|e| e.to_string())?);
     if model.joint_names() != robot.joint_names() {
         return Err("the controller's and the simulator's joint orders differ".into());
     }
@@ -285,8 +324,7 @@ fn build(root: &Path, object: &str, seed: u64, noise: bool) -> Result<SimWorld, 
         Some(m) => m.map_err(|e| e.to_string())?,
         None => return Err(format!("object `{object}` gave no kinematic description")),
     };
-    let strategies =
-        StrategySet::load_dir(&root.join("trees/strategies")).map_err(|e| e.to_string())?;
+    let strategies = hook.strategies()?.set;
     let controller = Controller::new(
         model,
         ControllerConfig {
@@ -323,8 +361,44 @@ fn build(root: &Path, object: &str, seed: u64, noise: bool) -> Result<SimWorld, 
 impl WorldHook for SimHook {
     type Ctx = MissionContext;
 
+    /// Registers the robot leaves; their `strategy` inputs take only the names of the
+    /// strategy folder's strategies, so a misspelt name is a located load error.
     fn register(&self, registry: &mut Registry<MissionContext>) -> Result<(), RegistryError> {
-        register_robot_leaves(registry)
+        register_robot_leaves(registry)?;
+        let loaded = self.strategies().map_err(RegistryError)?;
+        let names: Vec<&'static str> = loaded
+            .names()
+            .into_iter()
+            .map(|n| &*Box::leak(n.into_boxed_str()))
+            .collect();
+        registry.restrict_string_inputs("strategy", Box::leak(names.into_boxed_slice()));
+        Ok(())
+    }
+
+    fn resolve_object(&self, object: &str) -> Result<String, String> {
+        let cwd = std::env::current_dir().unwrap_or_default();
+        resolve_object(object, &cwd, &self.root, &self.objects_dir()).map(|c| c.to_arg())
+    }
+
+    fn list_objects(&self) -> Result<String, String> {
+        list_objects(&self.objects_dir())
+    }
+
+    fn list_strategies(&self) -> Result<String, String> {
+        self.strategies().map(|s| list_strategies(&s))
+    }
+
+    fn summary_fields(&self) -> Map<String, Value> {
+        let mut m = Map::new();
+        m.insert("data_root".into(), json!(self.root.display().to_string()));
+        if let Some(s) = self.root_source {
+            m.insert("data_root_from".into(), json!(s.describe()));
+        }
+        m.insert(
+            "strategies_dir".into(),
+            json!(self.strategies_dir.display().to_string()),
+        );
+        m
     }
 
     fn make_world(
@@ -335,7 +409,7 @@ impl WorldHook for SimHook {
         let Some(object) = object else {
             return Err("robot trees need --object NAME|PATH (see objects/)".into());
         };
-        Ok(Box::new(build(&self.root, object, seed, self.noise)?))
+        Ok(Box::new(build(self, object, seed)?))
     }
 }
 

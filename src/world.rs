@@ -49,6 +49,23 @@ pub trait WorldHook {
     fn tick_period_s(&self) -> f64 {
         0.01
     }
+    /// Resolves `--object` to what [`WorldHook::make_world`] takes; errors say what is known
+    /// (the catalog, the closest name). By default the argument as given.
+    fn resolve_object(&self, object: &str) -> Result<String, String> {
+        Ok(object.to_string())
+    }
+    /// `--list-objects`: the objects this world can build, one per line.
+    fn list_objects(&self) -> Result<String, String> {
+        Err("this build has no simulator, so no objects".into())
+    }
+    /// `--list-strategies`: the strategies the robot leaves know, one per line.
+    fn list_strategies(&self) -> Result<String, String> {
+        Err("this build has no simulator, so no strategies".into())
+    }
+    /// Fields this hook adds to the JSON summary (where its data came from, say).
+    fn summary_fields(&self) -> Map<String, Value> {
+        Map::new()
+    }
 }
 
 /// No world: built-in nodes only; simulation time advances by the tick period per tick.

@@ -38,7 +38,7 @@ pub use builtins::{BUILTINS, BuiltinSpec, ChildCount};
 pub use leaf::{Leaf, PortError, TickCtx};
 pub use load::Loader;
 pub use load::diag::{Diagnostic, LoadError, Loc};
-pub use names::{closest, is_snake_case};
+pub use names::{closest, closest_value, is_snake_case};
 pub use ports::{
     Binding, FromValue, In, IntoValue, Out, PortDefault, PortDir, PortIndex, PortSpec,
 };

@@ -54,6 +54,38 @@ pub fn closest<'a>(name: &str, candidates: impl IntoIterator<Item = &'a str>) ->
     best.filter(|(d, _)| *d <= limit).map(|(_, c)| c)
 }
 
+/// A looser [`closest`] for a value chosen from a short list (an enum, a strategy name): the
+/// [`closest`] name if there is one, else one that starts the value or that the value starts
+/// (at least 3 characters: `push_farr` -> `push`), else one with the same letters in another
+/// order (`lfit` -> `lift`).
+pub fn closest_value<'a>(
+    name: &str,
+    candidates: impl IntoIterator<Item = &'a str> + Clone,
+) -> Option<&'a str> {
+    if let Some(c) = closest(name, candidates.clone()) {
+        return Some(c);
+    }
+    let n = normalize(name);
+    let sorted = |s: &str| {
+        let mut v: Vec<char> = s.chars().collect();
+        v.sort_unstable();
+        v
+    };
+    let mut best: Option<&str> = None;
+    for c in candidates.clone() {
+        let m = normalize(c);
+        let prefix = m.len() >= 3 && n.len() >= 3 && (n.starts_with(&m) || m.starts_with(&n));
+        if prefix && best.is_none_or(|b| normalize(b).len() < m.len()) {
+            best = Some(c);
+        }
+    }
+    best.or_else(|| {
+        candidates
+            .into_iter()
+            .find(|c| n.len() >= 3 && sorted(&normalize(c)) == sorted(&n))
+    })
+}
+
 /// `snake_case` spelling of a PascalCase or camelCase name (`ReactiveSequence` ->
 /// `reactive_sequence`).
 pub fn to_snake_case(s: &str) -> String {

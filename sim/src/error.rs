@@ -29,6 +29,8 @@ pub enum SimError {
         /// What went wrong.
         message: String,
     },
+    /// Several errors at once (an object file's value errors), one per line.
+    Several(Vec<SimError>),
     /// No object of that name in the catalog directory.
     UnknownObject {
         /// Requested catalog name.
@@ -65,6 +67,15 @@ impl fmt::Display for SimError {
                 (Some(l), None) => write!(f, "{}:{l}: {message}", path.display()),
                 _ => write!(f, "{}: {message}", path.display()),
             },
+            SimError::Several(errors) => {
+                for (i, e) in errors.iter().enumerate() {
+                    if i > 0 {
+                        writeln!(f)?;
+                    }
+                    write!(f, "{e}")?;
+                }
+                Ok(())
+            }
             SimError::UnknownObject { name, dir } => {
                 write!(f, "no object named '{name}' in {}", dir.display())
             }

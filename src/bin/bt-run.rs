@@ -3,6 +3,7 @@
 use std::process::ExitCode;
 
 use clap::Parser;
+use haul::data::find_data_root;
 
 fn main() -> ExitCode {
     // Tracing events (RUST_LOG=haul_engine=trace) go to stderr; stdout ends with the summary.
@@ -18,15 +19,54 @@ fn main() -> ExitCode {
             return ExitCode::from(code);
         }
     };
-    // Robot trees run against the simulator, built from the checkout bt-run is started in;
-    // a tree of built-in nodes needs no simulator (and no --object). --check and --to-xml
-    // only load, but know the robot leaves.
-    if args.object.is_some() || args.list_nodes || args.check || args.to_xml.is_some() {
-        haul::cli::run_args(
-            haul::sim_world::SimHook::new(".").with_noise(args.noise),
-            &args,
-        )
-    } else {
-        haul::cli::run_args(haul::NoWorld, &args)
+    // Robot trees run against the simulator; a tree of built-in nodes needs no simulator (and
+    // no --object). --check, --dot, --to-xml and the lists only load, but know the robot leaves.
+    let robot = args.object.is_some()
+        || args.list_nodes
+        || args.list_objects
+        || args.list_strategies
+        || args.check
+        || args.dot
+        || args.to_xml.is_some();
+    if !robot {
+        return haul::cli::run_args(haul::NoWorld, &args);
     }
+    let cwd = std::env::current_dir().unwrap_or_default();
+    let env = std::env::var_os("HAUL_ROOT");
+    let root = match find_data_root(
+        args.root.as_deref(),
+        env.as_deref(),
+        args.tree.as_deref(),
+        &cwd,
+    ) {
+        Ok(Some(r)) => r,
+        Ok(None) => {
+            eprintln!(
+                "bt-run: cannot find haul's data (a folder with robots/ and objects/): none at or \
+                 above the tree file or the current folder, HAUL_ROOT is unset and no --root was \
+                 given; pass --root DIR (the haul repository)"
+            );
+            return ExitCode::from(2);
+        }
+        Err(e) => {
+            eprintln!("bt-run: {e}");
+            return ExitCode::from(2);
+        }
+    };
+    let mut hook = haul::sim_world::SimHook::for_data_root(&root).with_noise(args.noise);
+    if let Some(dir) = &args.strategies {
+        if !dir.is_dir() {
+            eprintln!("bt-run: --strategies `{}` is not a folder", dir.display());
+            return ExitCode::from(2);
+        }
+        hook = hook.with_strategies_dir(dir);
+    }
+    if args.object.is_some() {
+        eprintln!(
+            "bt-run: data from {} ({})",
+            root.dir.display(),
+            root.source.describe()
+        );
+    }
+    haul::cli::run_args(hook, &args)
 }

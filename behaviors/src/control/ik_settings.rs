@@ -145,17 +145,63 @@ impl fmt::Display for IkError {
         match self {
             IkError::Model(e) => write!(f, "whole-body IK: {e}"),
             IkError::BadInput { what } => write!(f, "whole-body IK: bad input: {what}"),
-            IkError::Unreachable { report } => write!(
-                f,
-                "whole-body IK: targets unreachable: hands {:?} (m, rad), feet {:?}, CoM {:.4} m, \
-                 chest tilt {:.4} rad",
-                report.hands, report.feet, report.com_m, report.chest_tilt_rad
-            ),
+            IkError::Unreachable { report } => {
+                write!(f, "whole-body IK: the targets are out of reach: {report}")
+            }
         }
     }
 }
 
 impl std::error::Error for IkError {}
+
+/// `12.3 mm and 1.2 deg`: a (position m, orientation rad) residual in words.
+fn residual(f: &mut fmt::Formatter<'_>, (lin_m, ang_rad): (f64, f64)) -> fmt::Result {
+    write!(
+        f,
+        "{:.1} mm and {:.1} deg",
+        1000.0 * lin_m,
+        ang_rad.to_degrees()
+    )
+}
+
+/// The residuals as a sentence: each hand's and foot's distance from its target, the CoM's,
+/// the chest's tilt, the joints on a limit and the velocity scaling.
+impl fmt::Display for IkReport {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let mut first = true;
+        for (side, h) in ["left", "right"].iter().zip(self.hands) {
+            if let Some(h) = h {
+                f.write_str(if first { "" } else { ", " })?;
+                write!(f, "the {side} hand is ")?;
+                residual(f, h)?;
+                f.write_str(" from its target")?;
+                first = false;
+            }
+        }
+        f.write_str(if first { "" } else { "; " })?;
+        f.write_str("the feet are ")?;
+        residual(f, self.feet[0])?;
+        f.write_str(" (left) and ")?;
+        residual(f, self.feet[1])?;
+        write!(
+            f,
+            " (right) off, the centre of mass {:.1} mm; the chest tilts {:.1} deg",
+            1000.0 * self.com_m,
+            self.chest_tilt_rad.to_degrees()
+        )?;
+        if self.clamped_joints > 0 {
+            write!(f, "; {} joint(s) at a limit", self.clamped_joints)?;
+        }
+        if self.velocity_scale > 1.0 {
+            write!(
+                f,
+                "; the last step was slowed {:.1}x by the joints' speed limits",
+                self.velocity_scale
+            )?;
+        }
+        Ok(())
+    }
+}
 
 impl From<ModelError> for IkError {
     fn from(e: ModelError) -> Self {

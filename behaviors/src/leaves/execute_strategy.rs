@@ -451,6 +451,16 @@ impl ExecuteStrategy {
                     }
                 }
             }
+            if run.cycle == run.cycles {
+                let off = pose.translation.vector - run.plan.end_pose().translation.vector;
+                ctx.user().record.note(
+                    now,
+                    format!(
+                        "execute_strategy: {}: cycle {} of {} done, the strategy is complete; object believed {:+.3} m, {:+.3} m off its plan",
+                        run.name, run.cycle, run.cycles, off.x, off.y
+                    ),
+                );
+            }
             Self::stop(ctx);
             self.run = None;
             let _ = ctx.write(&self.failure_out, Rc::from("none"));

@@ -438,7 +438,7 @@ impl<'a, C: 'static> Instantiator<'a, C> {
                                     r.0.name(),
                                     r.1
                                 ),
-                                closest(s, vars.iter().copied())
+                                crate::names::closest_value(s, vars.iter().copied())
                                     .map(|c| format!("did you mean `{c}`?")),
                             );
                         }

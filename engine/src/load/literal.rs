@@ -4,7 +4,7 @@
 use std::rc::Rc;
 
 use super::yaml::{YKind, YNode};
-use crate::names::closest;
+use crate::names::closest_value;
 use crate::value::{PortType, Pose, Value};
 
 /// A `{key}` reference: `root` is true for `{@key}` (the main tree's scope).
@@ -173,7 +173,7 @@ pub(crate) fn literal(n: &YNode, ty: PortType) -> Result<Value, String> {
             Some(s) if vars.contains(&s) => Ok(Value::Str(Rc::from(s))),
             Some(s) => {
                 let mut m = format!("`{s}` is not one of {}", vars.join("|"));
-                if let Some(c) = closest(s, vars.iter().copied()) {
+                if let Some(c) = closest_value(s, vars.iter().copied()) {
                     m.push_str(&format!(" (did you mean `{c}`?)"));
                 }
                 Err(m)

@@ -8,6 +8,7 @@ use serde::Deserialize;
 
 use crate::error::SimError;
 
+use super::locate;
 use super::spec::{GraspPair, ObjectBox, ObjectKinematics, ObjectPhysics, ObjectSpec, Strategy};
 use crate::disturbance::Disturbance;
 
@@ -99,18 +100,13 @@ fn v3(a: [f64; 3]) -> Vector3<f64> {
     Vector3::new(a[0], a[1], a[2])
 }
 
-/// 1-based line and column of the first `key:` in `text`, to locate semantic errors.
-fn locate(text: &str, key: &str) -> (Option<usize>, Option<usize>) {
-    let pat = format!("{key}:");
-    for (i, line) in text.lines().enumerate() {
-        if let Some(c) = line.find(&pat) {
-            return (Some(i + 1), Some(c + 1));
-        }
-    }
-    (None, None)
-}
+/// One problem found by validation: the dotted path of the value it is about
+/// (`physical.mass_kg`, `kinematic.grasp_points.1.left`) and what is wrong.
+type Issue = (String, String);
 
-/// Parses one object file's text; `path` only names the file in errors.
+/// Parses one object file's text; `path` only names the file in errors. A YAML or shape error
+/// (a missing or unknown field, a wrong type) is reported alone, where serde found it; every
+/// value error is reported at once, each at the value or list entry it is about.
 pub fn parse_object(text: &str, path: &Path) -> Result<ObjectSpec, SimError> {
     let file: ObjectFile = serde_yaml::from_str(text).map_err(|e| {
         let loc = e.location();
@@ -121,20 +117,38 @@ pub fn parse_object(text: &str, path: &Path) -> Result<ObjectSpec, SimError> {
             message: e.to_string(),
         }
     })?;
-    let bad = |key: &str, message: String| {
-        let (line, column) = locate(text, key);
-        SimError::ObjectFile {
-            path: path.to_path_buf(),
-            line,
-            column,
-            message,
-        }
-    };
+    let mut issues: Vec<Issue> = Vec::new();
+    let spec = validate(file, &mut issues);
+    if issues.is_empty() {
+        return Ok(spec);
+    }
+    let tree = locate::parse(text);
+    let mut errors: Vec<SimError> = issues
+        .into_iter()
+        .map(|(at, message)| {
+            let node = tree.as_ref().map(|t| t.find(&at));
+            SimError::ObjectFile {
+                path: path.to_path_buf(),
+                line: node.map(|n| n.line),
+                column: node.map(|n| n.column),
+                message,
+            }
+        })
+        .collect();
+    if errors.len() == 1 {
+        return Err(errors.remove(0));
+    }
+    Err(SimError::Several(errors))
+}
+
+fn validate(file: ObjectFile, issues: &mut Vec<Issue>) -> ObjectSpec {
+    let mut bad = |at: String, message: String| issues.push((at, message));
     let finite = |a: &[f64]| a.iter().all(|v| v.is_finite());
     let p = &file.physical;
     let mut disturbances = Vec::new();
     for (i, d) in p.disturbances.iter().enumerate() {
-        disturbances.push(match (&d.push, &d.add_mass) {
+        let at = format!("physical.disturbances.{i}");
+        let d = match (&d.push, &d.add_mass) {
             (Some(f), None) => Disturbance::ObjectForce {
                 start_s: f.start_s,
                 duration_s: f.duration_s,
@@ -147,61 +161,90 @@ pub fn parse_object(text: &str, path: &Path) -> Result<ObjectSpec, SimError> {
                 point_object_m: v3(a.point_m),
             },
             _ => {
-                return Err(bad(
-                    "disturbances",
+                bad(
+                    at,
                     format!("disturbances[{i}] needs exactly one of `push` or `add_mass`"),
-                ));
+                );
+                continue;
             }
-        });
-    }
-    if let Some(e) = disturbances.iter().find_map(|d| d.validate().err()) {
-        return Err(bad("disturbances", e.to_string()));
+        };
+        if let Err(e) = d.validate() {
+            bad(at, format!("disturbances[{i}]: {e}"));
+        }
+        disturbances.push(d);
     }
     if !(p.mass_kg.is_finite() && p.mass_kg > 0.0) {
-        return Err(bad(
-            "mass_kg",
+        bad(
+            "physical.mass_kg".into(),
             format!("mass_kg must be positive, got {}", p.mass_kg),
-        ));
+        );
     }
     if !(p.floor_friction.is_finite() && p.floor_friction >= 0.0) {
-        return Err(bad(
-            "floor_friction",
+        bad(
+            "physical.floor_friction".into(),
             format!("floor_friction must be >= 0, got {}", p.floor_friction),
-        ));
+        );
     }
     if !finite(&p.com_offset_m) {
-        return Err(bad("com_offset_m", "com_offset_m must be finite".into()));
+        bad(
+            "physical.com_offset_m".into(),
+            "com_offset_m must be finite".into(),
+        );
     }
     if let Some(i) = p.inertia_kgm2
         && !(finite(&i) && i.iter().all(|v| *v > 0.0))
     {
-        return Err(bad("inertia_kgm2", "inertia_kgm2 must be positive".into()));
+        bad(
+            "physical.inertia_kgm2".into(),
+            "inertia_kgm2 must be positive".into(),
+        );
     }
     let k = &file.kinematic;
     if k.boxes.is_empty() {
-        return Err(bad("boxes", "at least one box is needed".into()));
+        bad(
+            "kinematic.boxes".into(),
+            "at least one box is needed".into(),
+        );
     }
-    for b in &k.boxes {
+    let mut good_boxes = Vec::new();
+    for (i, b) in k.boxes.iter().enumerate() {
         if !(finite(&b.size) && finite(&b.center) && b.size.iter().all(|s| *s > 0.0)) {
-            return Err(bad("boxes", "box sizes must be positive and finite".into()));
+            bad(
+                format!("kinematic.boxes.{i}"),
+                format!("box {i}: sizes must be positive and finite, centre finite"),
+            );
+        } else {
+            good_boxes.push(b);
         }
     }
     if !(finite(&k.pose.xyz) && finite(&k.pose.rpy)) {
-        return Err(bad("pose", "pose must be finite".into()));
+        bad("kinematic.pose".into(), "pose must be finite".into());
     }
-    for g in &k.grasp_points {
-        if !(finite(&g.left) && finite(&g.right)) {
-            return Err(bad(
-                "grasp_points",
-                format!("grasp point {} is not finite", g.name),
-            ));
+    for (i, g) in k.grasp_points.iter().enumerate() {
+        for (side, point) in [("left", g.left), ("right", g.right)] {
+            let at = format!("kinematic.grasp_points.{i}.{side}");
+            if !finite(&point) {
+                bad(
+                    at,
+                    format!("grasp point `{}`: {side} is not finite", g.name),
+                );
+            } else if !good_boxes.is_empty() && !good_boxes.iter().any(|b| on_box_face(b, point)) {
+                bad(
+                    at,
+                    format!(
+                        "grasp point `{}`: {side} {point:?} is not on a face of the object's boxes (within {} mm); a hand grasps a face",
+                        g.name,
+                        ON_FACE_TOLERANCE_M * 1000.0
+                    ),
+                );
+            }
         }
     }
     let start_pose = Isometry3::from_parts(
         Translation3::new(k.pose.xyz[0], k.pose.xyz[1], k.pose.xyz[2]),
         UnitQuaternion::from_euler_angles(k.pose.rpy[0], k.pose.rpy[1], k.pose.rpy[2]),
     );
-    Ok(ObjectSpec {
+    ObjectSpec {
         kinematic: ObjectKinematics {
             name: file.name,
             description: file.description,
@@ -233,7 +276,20 @@ pub fn parse_object(text: &str, path: &Path) -> Result<ObjectSpec, SimError> {
             disturbances,
         },
         expected_strategy: file.expected_strategy,
-    })
+    }
+}
+
+/// How far a grasp point may lie from a box face, m (the catalog writes points to 0.1 mm).
+pub const ON_FACE_TOLERANCE_M: f64 = 0.001;
+
+/// Whether `p` (object frame) lies on a face of box `b`: within the box, grown by the
+/// tolerance, and within the tolerance of one of its six face planes.
+fn on_box_face(b: &FileBox, p: [f64; 3]) -> bool {
+    let tol = ON_FACE_TOLERANCE_M;
+    let d: Vec<f64> = (0..3)
+        .map(|i| (p[i] - b.center[i]).abs() - b.size[i] / 2.0)
+        .collect();
+    d.iter().all(|x| *x <= tol) && d.iter().any(|x| x.abs() <= tol)
 }
 
 /// Reads one object file.

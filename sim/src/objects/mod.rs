@@ -1,6 +1,7 @@
 //! The object catalog: one YAML file per object in `objects/`.
 
 pub mod catalog;
+mod locate;
 pub mod spec;
 
 pub use catalog::{

@@ -58,7 +58,7 @@ impl fmt::Display for ControlError {
                 "the {} hand cannot exert {requested_n:.1} N: its limit along that direction is {limit_n:.1} N (eq. (25))",
                 side.name()
             ),
-            ControlError::Model(e) => write!(f, "robot model: {e:?}"),
+            ControlError::Model(e) => write!(f, "robot model: {e}"),
             ControlError::Service(s) => write!(f, "controller service: {s}"),
         }
     }

@@ -232,7 +232,7 @@ impl Controller {
             ],
         };
         let zmp = ZmpModifier::new(model.total_mass_kg())
-            .map_err(|e| ControlError::BadConfig(format!("{e:?}")))?;
+            .map_err(|e| ControlError::BadConfig(format!("{e}")))?;
         Ok(Controller {
             config,
             zmp,
@@ -431,7 +431,7 @@ impl Controller {
             self.force_ramp[i] = None;
             if let Some((est, _)) = &mut self.estimator[i] {
                 est.set_target_n(target.force)
-                    .map_err(|e| ControlError::BadRequest(format!("{e:?}")))?;
+                    .map_err(|e| ControlError::BadRequest(format!("{e}")))?;
             }
         } else {
             // The ramp starts a lead from now, so that preview control sees the plan before it
@@ -484,7 +484,7 @@ impl Controller {
         let r = DVector::from_column_slice((direction / norm).as_slice());
         hand_force_limit(&j, &tau0, &tau_max, &r)
             .map(|l| l.max_force_n)
-            .map_err(|e| ControlError::Service(format!("eq. (25) force limit: {e:?}")))
+            .map_err(|e| ControlError::Service(format!("eq. (25) force limit: {e}")))
     }
 
     /// Whether a hand's target force has reached the value last set.
@@ -497,7 +497,7 @@ impl Controller {
         self.impedance[side.index()] = if on {
             Some(
                 HandImpedance::new(self.config.impedance)
-                    .map_err(|e| ControlError::BadConfig(format!("{e:?}")))?,
+                    .map_err(|e| ControlError::BadConfig(format!("{e}")))?,
             )
         } else {
             None
@@ -531,9 +531,8 @@ impl Controller {
         mut params: ImpedanceParams,
     ) -> Result<(), ControlError> {
         params.dt_s = self.config.dt_s;
-        self.impedance[side.index()] = Some(
-            HandImpedance::new(params).map_err(|e| ControlError::BadConfig(format!("{e:?}")))?,
-        );
+        self.impedance[side.index()] =
+            Some(HandImpedance::new(params).map_err(|e| ControlError::BadConfig(format!("{e}")))?);
         Ok(())
     }
 
@@ -550,7 +549,7 @@ impl Controller {
             Some(r) => {
                 let est =
                     ForceEstimator::new(self.config.estimator, self.state.target_wrench[i].force)
-                        .map_err(|e| ControlError::BadConfig(format!("{e:?}")))?;
+                        .map_err(|e| ControlError::BadConfig(format!("{e}")))?;
                 Some((est, r))
             }
         };
@@ -571,7 +570,7 @@ impl Controller {
             &self.state.hand_pose,
             self.state.holding,
         )
-        .map_err(|e| ControlError::BadConfig(format!("{e:?}")))?;
+        .map_err(|e| ControlError::BadConfig(format!("{e}")))?;
         self.detector = Some((det, target));
         Ok(())
     }
@@ -621,7 +620,7 @@ impl Controller {
             };
             ControlError::OutOfReach {
                 side,
-                detail: format!("{e:?}"),
+                detail: format!("{e}"),
             }
         })
     }

@@ -14,8 +14,8 @@ use crate::robot_io::{GripRequest, IMU_FRAME, JointCommand, SensorFrame, Wrench}
 /// Below this total sole load, N, the measured ZMP is undefined (the robot is in the air).
 const MIN_SOLE_LOAD_N: f64 = 20.0;
 
-fn service<E: std::fmt::Debug>(what: &'static str) -> impl Fn(E) -> ControlError {
-    move |e| ControlError::Service(format!("{what}: {e:?}"))
+fn service<E: std::fmt::Display>(what: &'static str) -> impl Fn(E) -> ControlError {
+    move |e| ControlError::Service(format!("{what}: {e}"))
 }
 
 impl Controller {
