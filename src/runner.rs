@@ -334,12 +334,11 @@ impl Outcome {
 /// One item of the human summary: a label and its value in words.
 pub type SummaryItem = (&'static str, String);
 
-/// `label: value` lines, aligned, then `last`.
+/// `label: value` lines, then `last`.
 pub fn render_text(items: &[SummaryItem], last: &str) -> String {
-    let width = items.iter().map(|(l, _)| l.len()).max().unwrap_or(0) + 1;
     let mut out = String::new();
     for (label, value) in items {
-        out.push_str(&format!("{:<width$} {value}\n", format!("{label}:")));
+        out.push_str(&format!("{label}: {value}\n"));
     }
     out.push_str(last);
     out

@@ -79,6 +79,7 @@ pub fn build(record: &MissionRecord) -> Option<Figure> {
             .into_iter()
             .collect(),
         vlines: vec![verdict_line.clone()],
+        ..Panel::default()
     };
     let th_panel = Panel {
         caption: "θ_h: hands' mean pitch since the probe start".into(),
@@ -95,6 +96,7 @@ pub fn build(record: &MissionRecord) -> Option<Figure> {
             .into_iter()
             .collect(),
         vlines: vec![verdict_line.clone()],
+        ..Panel::default()
     };
     let window_s = verdict_value(v, "rate_window_s").unwrap_or(0.1);
     let rate_line = |name: &str, label: &str, unit: &str| {
@@ -130,6 +132,7 @@ pub fn build(record: &MissionRecord) -> Option<Figure> {
             .into_iter()
             .collect(),
         vlines: vec![verdict_line.clone()],
+        ..Panel::default()
     };
     let thdot_panel = Panel {
         caption: format!("θ̇_h: slope of θ_h over {window_s:.2} s"),
@@ -148,6 +151,7 @@ pub fn build(record: &MissionRecord) -> Option<Figure> {
             .into_iter()
             .collect(),
         vlines: vec![verdict_line],
+        ..Panel::default()
     };
     let decided_by = if verdict_value(v, "by_rate") == Some(1.0) {
         "decided by the rate test"

@@ -23,3 +23,38 @@ pub fn ensure_font() -> Result<(), PlotError> {
     .clone()
     .map_err(|cause| PlotError::Font { cause })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use plotters::prelude::{BitMapBackend, IntoDrawingArea, WHITE};
+    use plotters::style::{BLACK, Color, IntoFont};
+
+    /// The first column with ink of `text` drawn at x = 100 in a 100 px font.
+    fn ink_start(text: &str) -> usize {
+        ensure_font().expect("font");
+        let (w, h) = (800usize, 200usize);
+        let mut buf = vec![0u8; w * h * 3];
+        {
+            let root =
+                BitMapBackend::with_buffer(&mut buf, (w as u32, h as u32)).into_drawing_area();
+            root.fill(&WHITE).expect("fill");
+            let style = (FONT_FAMILY, 100).into_font().color(&BLACK.to_rgba());
+            root.draw_text(text, &style, (100, 40)).expect("text");
+        }
+        (0..w)
+            .find(|&x| (0..h).any(|y| buf[(y * w + x) * 3] < 128))
+            .expect("some ink")
+    }
+
+    /// Glyphs are drawn at their left side bearing (vendor/plotters/PATCHES.md): DejaVu Sans's
+    /// `l` starts 0.094 em right of the pen and `T` about 0.003 em left of it, so in a 100 px
+    /// font `l` inks from x = 109 and `T` from x = 100; unpatched both started at 100.
+    #[test]
+    fn letters_start_at_their_side_bearing() {
+        let l = ink_start("l");
+        let t = ink_start("T");
+        assert!((107..=111).contains(&l), "l inks from {l}");
+        assert!((98..=101).contains(&t), "T inks from {t}");
+    }
+}

@@ -4,10 +4,11 @@
 use std::ops::Range;
 
 use plotters::prelude::{
-    BLACK, ChartBuilder, DashedLineSeries, LineSeries, PathElement, RGBColor, SeriesLabelPosition,
-    WHITE,
+    BLACK, ChartBuilder, DashedLineSeries, LineSeries, PathElement, RGBColor, Rectangle,
+    SeriesLabelPosition, Text, WHITE,
 };
-use plotters::style::{Color, ShapeStyle};
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+use plotters::style::{Color, IntoFont, ShapeStyle};
 
 use crate::plot::font::FONT_FAMILY;
 use crate::plot::output::Canvas;
@@ -49,6 +50,19 @@ pub struct Marker {
     pub color: RGBColor,
 }
 
+/// A shaded time interval with its name written at the bottom (a mission phase).
+#[derive(Clone, Debug)]
+pub struct Span {
+    /// The name written in the band.
+    pub label: String,
+    /// Start, plot x units.
+    pub from: f64,
+    /// End, plot x units.
+    pub to: f64,
+    /// Colour (drawn lightly).
+    pub color: RGBColor,
+}
+
 /// One chart.
 #[derive(Clone, Debug, Default)]
 pub struct Panel {
@@ -64,6 +78,10 @@ pub struct Panel {
     pub hlines: Vec<Marker>,
     /// Vertical lines (events such as a verdict).
     pub vlines: Vec<Marker>,
+    /// Shaded intervals (phases), drawn under the curves.
+    pub spans: Vec<Span>,
+    /// The y range to use instead of the data's (to share a scale between panels).
+    pub y_fixed: Option<Range<f64>>,
 }
 
 /// `lo..hi` enclosing every finite value with a 5 % margin; a single value gets a band of
@@ -115,8 +133,11 @@ impl Panel {
         padded_range(xs.chain(self.vlines.iter().map(|m| m.value)))
     }
 
-    /// The y range: every curve point and horizontal line.
+    /// The y range: [`Panel::y_fixed`] if set, else every curve point and horizontal line.
     pub fn y_range(&self) -> Range<f64> {
+        if let Some(r) = &self.y_fixed {
+            return r.clone();
+        }
         let ys = self
             .curves
             .iter()
@@ -143,6 +164,34 @@ impl Panel {
             .light_line_style(RGBColor(236, 236, 236))
             .draw()
             .map_err(|e| e.to_string())?;
+        let label_style = (FONT_FAMILY, 13)
+            .into_font()
+            .color(&BLACK)
+            .pos(Pos::new(HPos::Left, VPos::Bottom));
+        for sp in self
+            .spans
+            .iter()
+            .filter(|s| s.from.is_finite() && s.to > s.from)
+        {
+            let (x0, x1) = (sp.from.max(xr.start), sp.to.min(xr.end));
+            chart
+                .draw_series(std::iter::once(Rectangle::new(
+                    [(x0, yr.start), (x1, yr.end)],
+                    sp.color.mix(0.16).filled(),
+                )))
+                .map_err(|e| e.to_string())?;
+            let at = (
+                x0 + 0.005 * (xr.end - xr.start),
+                yr.start + 0.01 * (yr.end - yr.start),
+            );
+            chart
+                .draw_series(std::iter::once(Text::new(
+                    sp.label.clone(),
+                    at,
+                    label_style.clone(),
+                )))
+                .map_err(|e| e.to_string())?;
+        }
         for c in &self.curves {
             let pts = finite(&c.points);
             if pts.is_empty() {
