@@ -278,7 +278,8 @@ impl Outcome {
             _ => Vec::new(),
         };
         let probes = (!verdicts.is_empty()).then(|| format!("probes: {}", verdicts.join("; ")));
-        match (&self.strategy, probes) {
+        let strategy = self.strategy.as_ref().filter(|s| !s.trim().is_empty());
+        match (strategy, probes) {
             (Some(s), Some(p)) => Some(format!("{s} ({p})")),
             (Some(s), None) => Some(s.clone()),
             (None, Some(p)) => Some(format!("none proved ({p})")),
@@ -311,7 +312,9 @@ impl Outcome {
             .iter()
             .filter_map(Json::as_f64)
             .collect();
-        let [x, y, z] = d[..] else { return None };
+        // Rounded first, so that a -0.0001 m drift prints +0.000, not -0.000.
+        let r = |v: f64| (v * 1000.0).round() / 1000.0 + 0.0;
+        let [x, y, z] = [r(*d.first()?), r(*d.get(1)?), r(*d.get(2)?)];
         let mut s = format!(
             "moved {:.3} m (x {x:+.3}, y {y:+.3}, z {z:+.3} m)",
             x.hypot(y)

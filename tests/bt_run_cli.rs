@@ -1,5 +1,6 @@
-//! `bt-run` end to end: exit codes, the summary line, the trace file, --max-time, --list-nodes,
-//! --dot, and the malformed-tree corpus (every file: exit 2, located message, no panic).
+//! `bt-run` end to end: exit codes, the text and JSON summaries, the trace file, --max-time,
+//! --list-nodes, --dot, --help, and the malformed-tree corpus (every file: exit 2, located
+//! message, no panic). Data roots, objects and strategies: `tests/bt_run_data.rs`.
 
 mod common;
 
@@ -48,7 +49,58 @@ fn example_tree_succeeds_with_a_json_summary_on_the_last_line() {
 fn failing_tree_exits_1_and_says_failure() {
     let o = bt_run(&["trees/examples/failing.yaml"]);
     assert_eq!(o.status.code(), Some(1));
-    assert!(last_line(&o).starts_with("FAILURE"), "{}", last_line(&o));
+    assert!(last_line(&o).starts_with("FAILURE: "), "{}", last_line(&o));
+}
+
+/// The text summary: `label: value` lines with something to say (never `null` or empty),
+/// then `SUCCESS: WHY` as the last line.
+#[test]
+fn text_summary_says_what_happened_without_nulls() {
+    let o = bt_run(&["trees/examples/hello.yaml"]);
+    assert_eq!(o.status.code(), Some(0));
+    let out = String::from_utf8_lossy(&o.stdout);
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines[lines.len() - 3], "strategy: push", "{out}");
+    assert!(
+        lines[lines.len() - 2].starts_with("time: 0.07 s simulated in 8 ticks, "),
+        "{out}"
+    );
+    assert_eq!(lines[lines.len() - 1], "SUCCESS: the root returned success");
+    for l in &lines {
+        assert!(!l.contains("null") && !l.trim_end().ends_with(':'), "{l}");
+    }
+    // A tree that sets no strategy has no strategy line.
+    let o = bt_run(&["trees/examples/failing.yaml"]);
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(!out.contains("strategy"), "{out}");
+}
+
+/// `--max-time` takes a finite number of seconds > 0; anything else is a clear message and
+/// exit 2 (clap's `-1` used to be read as an unknown flag).
+#[test]
+fn max_time_must_be_a_positive_finite_number() {
+    for bad in ["-1", "0", "nan", "inf", "-inf", "soon"] {
+        let o = bt_run(&["trees/examples/hello.yaml", "--max-time", bad]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{bad}: {err}");
+        assert!(err.contains("--max-time"), "{bad}: {err}");
+        assert!(
+            err.contains("finite number of seconds > 0") || err.contains("not a number"),
+            "{bad}: {err}"
+        );
+        assert!(!err.contains("panicked"), "{bad}: {err}");
+    }
+}
+
+/// `--json` numbers are rounded by unit (src/precision.rs), so none prints 15 digits.
+#[test]
+fn json_numbers_are_short() {
+    let o = bt_run(&["trees/examples/forever.yaml", "--max-time", "0.3", "--json"]);
+    let line = last_line(&o);
+    let j: serde_json::Value = serde_json::from_str(&line).expect("json");
+    assert_eq!(j["sim_time_s"], 0.3, "{line}");
+    let wall = j["wall_time_s"].as_f64().expect("wall");
+    assert_eq!(wall, (wall * 1e4).round() / 1e4, "{line}");
 }
 
 #[test]
@@ -123,6 +175,31 @@ fn dot_prints_graphviz() {
     let s = String::from_utf8_lossy(&o.stdout);
     assert!(s.starts_with("digraph tree {"));
     assert!(s.contains("n0 -> n1;"));
+    assert!(
+        s.contains("[label=\"subtree DryLift\", shape=folder];"),
+        "subtree nodes name their tree: {s}"
+    );
+}
+
+/// `--dot` draws a robot tree without `--object` (it needs no simulator).
+#[test]
+fn dot_draws_a_robot_tree_without_an_object() {
+    let o = bt_run(&["trees/carry.yaml", "--dot"]);
+    let s = String::from_utf8_lossy(&o.stdout);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    for want in [
+        "subtree Probe",
+        "subtree Execute",
+        "execute_strategy",
+        "leaving_floor_spo",
+    ] {
+        assert!(s.contains(want), "{want} missing: {s}");
+    }
 }
 
 #[test]
@@ -131,6 +208,18 @@ fn help_teaches_examples_and_exit_codes() {
     assert_eq!(o.status.code(), Some(0));
     let s = String::from_utf8_lossy(&o.stdout);
     assert!(s.contains("Exit codes:") && s.contains("trees/examples/") && s.contains("--max-time"));
+    for flag in [
+        "bt-run --list-objects",
+        "bt-run --list-strategies",
+        "--root ",
+        "HAUL_ROOT",
+        "--strategies ",
+        "--object drawer.yaml",
+        "--dot |",
+        "SUCCESS: WHY",
+    ] {
+        assert!(s.contains(flag), "--help has no example of `{flag}`");
+    }
 }
 
 #[test]

@@ -289,6 +289,11 @@ impl<'a, C: 'static> Instantiator<'a, C> {
             What::Leaf(i) => {
                 let (spec, factory) = &self.registry.entries[*i];
                 if d.ports.len() != spec.ports.len() {
+                    // A port was refused (reported already): bind the others anyway, so that
+                    // the keys this node writes do not also read as never written.
+                    for p in &d.ports {
+                        self.bind(scope, p, None);
+                    }
                     Kind::AlwaysFailure
                 } else {
                     let binds: Vec<Binding> =
