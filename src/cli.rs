@@ -123,7 +123,7 @@ pub struct Args {
     pub list_nodes: bool,
     /// Simulation-time cap, s (a finite number > 0): the tree is halted and the run fails past it.
     #[arg(long, value_name = "SECONDS", default_value_t = 300.0,
-          allow_negative_numbers = true, value_parser = parse_max_time)]
+          allow_hyphen_values = true, value_parser = parse_max_time)]
     pub max_time: f64,
     /// Seed for the simulator's randomness: the sensor noise and biases of --noise.
     #[arg(long, value_name = "N", default_value_t = 0)]

@@ -10,9 +10,10 @@ use common::{bt_run, root};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
-/// A fresh scratch folder for one test.
+/// A fresh scratch folder for one test, outside the repository (the system's temporary
+/// folder: CARGO_TARGET_TMPDIR is inside it, where bt-run would find the data).
 fn scratch(name: &str) -> PathBuf {
-    let p = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+    let p = std::env::temp_dir()
         .join(format!("bt-run-data-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&p);
     std::fs::create_dir_all(&p).expect("scratch dir");
