@@ -104,7 +104,7 @@ mod tests {
         round_summary(&mut j);
         assert_eq!(
             j.to_string(),
-            r#"{"by_rate":0.138,"latency_s":0.116,"object_displacement_m":[0.1866,0.0001,0.0],"object_tilt_deg":0.0,"saturation_left_n":19.971,"spo":[{"values":{"x_h_m":0.0019}}],"theta_h_rad":2e-5,"ticks":2980,"xdot_m_s":0.00963}"#
+            r#"{"by_rate":0.138,"latency_s":0.116,"object_displacement_m":[0.1866,0.0001,0.0],"object_tilt_deg":0.0,"saturation_left_n":19.971,"spo":[{"values":{"x_h_m":0.0019}}],"theta_h_rad":0.00002,"ticks":2980,"xdot_m_s":0.00963}"#
         );
     }
 }

@@ -13,8 +13,7 @@ use std::process::{Command, Output};
 /// A fresh scratch folder for one test, outside the repository (the system's temporary
 /// folder: CARGO_TARGET_TMPDIR is inside it, where bt-run would find the data).
 fn scratch(name: &str) -> PathBuf {
-    let p = std::env::temp_dir()
-        .join(format!("bt-run-data-{}-{name}", std::process::id()));
+    let p = std::env::temp_dir().join(format!("bt-run-data-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&p);
     std::fs::create_dir_all(&p).expect("scratch dir");
     p

@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 
 use haul::World;
 use haul::plot::panel::{EVENT, THRESHOLD};
-use haul::plot::{FIG10, FIG11, FIG15, FIGURES, FigureSpec, PlotError, fig10, fig11};
+use haul::plot::{FIG10, FIG11, FIG15, FIGURES, FigureSpec, PlotError, fig10, fig11, fig15};
 use haul::plot::{mission_figures, write_mission_plots};
 use haul_behaviors::leaves::{MissionRecord, SignalSample, VerdictRecord};
 use image::RgbImage;
@@ -291,4 +291,47 @@ fn bt_run_writes_the_figures_and_never_overwrites_without_force() {
     assert!(matches!(o.status.code(), Some(0 | 1)));
     decode_png(&fig15, &FIG15);
     assert_ne!(std::fs::read(&fig15).expect("readable"), before);
+}
+
+/// Fig. 15 shades and names the phases (each probe, the re-grasp, the execution, the release)
+/// in every panel, and the two hands of a row share one y scale.
+#[test]
+fn fig15_marks_the_phases_and_shares_the_y_scale_between_hands() {
+    let mut r = synthetic_record();
+    for s in &mut r.samples {
+        s.hand_force_n[1][0] *= 3.0; // the right hand pushes harder: its own range would differ
+    }
+    r.notes.push((
+        6.0,
+        "execute_strategy: push with grasp `low`, cycle(s) 1-1 of 1.00 s".into(),
+    ));
+    r.notes.push((
+        7.5,
+        "execute_strategy: push: cycle 1 of 1 done, the strategy is complete".into(),
+    ));
+    let fig = fig15::build(&r).expect("fig15");
+    for p in &fig.panels {
+        let spans: Vec<(&str, f64, f64)> = p
+            .spans
+            .iter()
+            .map(|s| (s.label.as_str(), s.from, s.to))
+            .collect();
+        assert_eq!(
+            spans,
+            vec![
+                ("probe: leaving_floor", LF_START_S, LF_VERDICT_S),
+                ("probe: tilt_slide", TS_START_S, TS_VERDICT_S),
+                ("re-grasp", TS_VERDICT_S, 6.0),
+                ("execute", 6.0, 7.5),
+                ("release", 7.5, 8.0),
+            ]
+        );
+    }
+    assert_eq!(fig.panels[0].y_range(), fig.panels[1].y_range());
+    assert_eq!(fig.panels[2].y_range(), fig.panels[3].y_range());
+    assert!(
+        fig.panels[0].y_range().start < -29.0,
+        "{:?}",
+        fig.panels[0].y_range()
+    );
 }
