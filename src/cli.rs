@@ -23,7 +23,8 @@ Examples:
   bt-run trees/carry.yaml --object garbage_box --plot /tmp/figs
   bt-run trees/decide.yaml --object pc_case --json      # decide only (probes), no execution
   bt-run trees/tumble.yaml --object panel               # tumbling, a YAML-only strategy
-  bt-run trees/examples/key_motion_push.yaml --object drawer   # a key motion of your own
+  bt-run trees/examples/key_motion_shove.yaml --object drawer \\
+         --strategies trees/examples/key_motion/strategies     # a key motion of your own
   bt-run --list-objects                                 # the catalog, with expected strategies
   bt-run --list-strategies                              # the strategies, priorities, probes
   bt-run --list-nodes
@@ -286,6 +287,8 @@ pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
     };
     let mut world = match hook.make_world(object.as_deref(), args.seed) {
         Ok(w) => w,
+        // An object file may have several errors, one per line: each names its file.
+        Err(e) if e.contains('\n') => return bad_input(format!("cannot build the world:\n{e}")),
         Err(e) => return bad_input(format!("cannot build the world: {e}")),
     };
     let opts = RunOptions {

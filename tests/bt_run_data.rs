@@ -276,3 +276,42 @@ fn strategies_from_another_folder_and_broken_files_name_their_path() {
         stderr(&o)
     );
 }
+
+/// A broken object file: every value error at once, each `file:line:column`, exit 2, and a
+/// comment that mentions the field is not blamed.
+#[test]
+fn object_file_errors_are_located_and_reported_at_once() {
+    let dir = scratch("object");
+    let text = std::fs::read_to_string(root().join("objects/drawer.yaml"))
+        .expect("drawer")
+        .replace("name: drawer", "# mass_kg: in kilograms\nname: drawer")
+        .replace("mass_kg: 26.4", "mass_kg: -26.4")
+        .replace(
+            "right: [-0.240, -0.1950, 0.72]",
+            "right: [-0.240, -0.30, 0.72]",
+        );
+    let bad = dir.join("bad_drawer.yaml");
+    std::fs::write(&bad, &text).expect("write");
+    let line_of = |needle: &str| text.lines().position(|l| l.contains(needle)).expect("line") + 1;
+    let o = bt_run(&[
+        "trees/examples/hello.yaml",
+        "--object",
+        bad.to_str().expect("utf8"),
+    ]);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    let b = bad.display();
+    let mass = line_of("mass_kg: -26.4");
+    let grasp = line_of("-0.30, 0.72");
+    assert!(
+        err.contains(&format!(
+            "{b}:{mass}:12: mass_kg must be positive, got -26.4"
+        )),
+        "{err}"
+    );
+    assert!(
+        err.contains(&format!("{b}:{grasp}:")) && err.contains("grasp point `high`: right"),
+        "{err}"
+    );
+}
