@@ -232,8 +232,11 @@ fn validate(file: ObjectFile, issues: &mut Vec<Issue>) -> ObjectSpec {
                 bad(
                     at,
                     format!(
-                        "grasp point `{}`: {side} {point:?} is not on a face of the object's boxes (within {} mm); a hand grasps a face",
+                        "grasp point `{}`: {side} [{:.3}, {:.3}, {:.3}] m is not on a face of the object's boxes (within {} mm); a hand grasps a face",
                         g.name,
+                        point[0],
+                        point[1],
+                        point[2],
                         ON_FACE_TOLERANCE_M * 1000.0
                     ),
                 );
