@@ -210,11 +210,12 @@ pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
         Ok(t) => t,
         Err(e) => {
             eprintln!("{e}");
-            if args.object.is_none() && e.to_string().contains("unknown node") {
+            if !hook.has_simulator() && e.to_string().contains("unknown node") {
                 eprintln!(
-                    "hint: robot leaves (reach, grasp, leaving_floor_spo, ...) exist only when the \
-                     tree runs against the simulator: add --object NAME (a catalog name in \
-                     objects/, or a path); `bt-run --list-nodes` lists them"
+                    "hint: robot leaves (reach, grasp, leaving_floor_spo, ...) exist only with \
+                     the simulator: add --object NAME (`bt-run --list-objects`), and if the \
+                     tree is outside the haul repository, --root DIR (or HAUL_ROOT); \
+                     `bt-run --list-nodes` lists them"
                 );
             }
             return ExitCode::from(2);

@@ -148,6 +148,13 @@ fn bt_run_works_from_any_directory() {
     let o = bt_run_in(&elsewhere, &["mine.yaml", "--object", "drawer"], &[]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("pass --root DIR"), "{}", stderr(&o));
+    // A tree of built-in nodes needs no data to be drawn, checked or run.
+    for extra in ["--dot", "--check"] {
+        let o = bt_run_in(&elsewhere, &["mine.yaml", extra], &[]);
+        assert_eq!(o.status.code(), Some(0), "{extra}: {}", stderr(&o));
+    }
+    let o = bt_run_in(&elsewhere, &["mine.yaml"], &[]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let args = ["mine.yaml", "--object", "drawer", "--json"];
     let o = bt_run_in(&elsewhere, &args, &[("HAUL_ROOT", &root())]);
     assert_eq!(

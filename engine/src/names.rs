@@ -104,3 +104,19 @@ pub fn to_snake_case(s: &str) -> String {
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn closest_value_finds_prefixes_and_transpositions_but_not_strangers() {
+        let names = ["lift", "pivot", "push", "tilt7", "tumble"];
+        assert_eq!(closest_value("push_farr", names), Some("push"));
+        assert_eq!(closest_value("lfit", names), Some("lift"));
+        assert_eq!(closest_value("tumbel", names), Some("tumble"));
+        assert_eq!(closest_value("pusj", names), Some("push"));
+        assert_eq!(closest_value("carry", names), None);
+        assert_eq!(closest_value("pu", names), None);
+    }
+}

@@ -40,6 +40,12 @@ fn main() -> ExitCode {
         &cwd,
     ) {
         Ok(Some(r)) => r,
+        // Loading, drawing or checking a tree of built-in nodes needs no data: without a data
+        // root those run without the robot leaves (a robot leaf is then an unknown node, with
+        // a hint). Only a run or a list needs the data.
+        Ok(None) if args.object.is_none() && !args.list_objects && !args.list_strategies => {
+            return haul::cli::run_args(haul::NoWorld, &args);
+        }
         Ok(None) => {
             eprintln!(
                 "bt-run: cannot find haul's data (a folder with robots/ and objects/): none at or \
