@@ -168,11 +168,13 @@ impl Panel {
             .into_font()
             .color(&BLACK)
             .pos(Pos::new(HPos::Left, VPos::Bottom));
-        for sp in self
+        let spans = self
             .spans
             .iter()
-            .filter(|s| s.from.is_finite() && s.to > s.from)
-        {
+            .filter(|s| s.from.is_finite() && s.to > s.from);
+        // Names alternate between two rows so that those of short neighbouring phases do not
+        // overlap.
+        for (i, sp) in spans.enumerate() {
             let (x0, x1) = (sp.from.max(xr.start), sp.to.min(xr.end));
             chart
                 .draw_series(std::iter::once(Rectangle::new(
@@ -182,7 +184,7 @@ impl Panel {
                 .map_err(|e| e.to_string())?;
             let at = (
                 x0 + 0.005 * (xr.end - xr.start),
-                yr.start + 0.01 * (yr.end - yr.start),
+                yr.start + (0.01 + 0.055 * (i % 2) as f64) * (yr.end - yr.start),
             );
             chart
                 .draw_series(std::iter::once(Text::new(
