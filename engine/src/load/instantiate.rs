@@ -196,6 +196,7 @@ impl<'a, C: 'static> Instantiator<'a, C> {
             path: path.clone(),
             depth,
             loc: d.loc.clone(),
+            tree_name: None,
         });
         if self.nodes.len() > MAX_NODES {
             if !self.too_big {
@@ -230,6 +231,7 @@ impl<'a, C: 'static> Instantiator<'a, C> {
                 let Some(def) = self.defs.get(tree) else {
                     return id;
                 };
+                self.meta[id as usize].tree_name = Some(Rc::from(tree.as_ref()));
                 let inner = self.scopes.len();
                 self.scopes.push(Scope {
                     prefix: path.to_string(),
@@ -287,6 +289,11 @@ impl<'a, C: 'static> Instantiator<'a, C> {
             What::Leaf(i) => {
                 let (spec, factory) = &self.registry.entries[*i];
                 if d.ports.len() != spec.ports.len() {
+                    // A port was refused (reported already): bind the others anyway, so that
+                    // the keys this node writes do not also read as never written.
+                    for p in &d.ports {
+                        self.bind(scope, p, None);
+                    }
                     Kind::AlwaysFailure
                 } else {
                     let binds: Vec<Binding> =
@@ -436,7 +443,7 @@ impl<'a, C: 'static> Instantiator<'a, C> {
                                     r.0.name(),
                                     r.1
                                 ),
-                                closest(s, vars.iter().copied())
+                                crate::names::closest_value(s, vars.iter().copied())
                                     .map(|c| format!("did you mean `{c}`?")),
                             );
                         }

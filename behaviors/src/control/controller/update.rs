@@ -18,8 +18,8 @@ const MIN_SOLE_LOAD_N: f64 = 20.0;
 /// carries more than this, N (5 % of the robot's weight; the sole sensor's bias is up to 5 N).
 const MIN_FOOT_LOAD_N: f64 = 30.0;
 
-fn service<E: std::fmt::Debug>(what: &'static str) -> impl Fn(E) -> ControlError {
-    move |e| ControlError::Service(format!("{what}: {e:?}"))
+fn service<E: std::fmt::Display>(what: &'static str) -> impl Fn(E) -> ControlError {
+    move |e| ControlError::Service(format!("{what}: {e}"))
 }
 
 impl Controller {
