@@ -233,6 +233,12 @@ impl Outcome {
         if let Some(o) = self.object_motion() {
             items.push(("object", o));
         }
+        if let Some(g) = self.goal_line() {
+            items.push(("goal", g));
+        }
+        if let Some(r) = self.robot_motion() {
+            items.push(("robot", r));
+        }
         items.push((
             "time",
             format!(
@@ -241,6 +247,32 @@ impl Outcome {
             ),
         ));
         items
+    }
+
+    /// `goal: (x, y) m, the object ended E m from it`, when the run had a goal.
+    fn goal_line(&self) -> Option<String> {
+        let g = self.extra.get("goal_m")?.as_array()?;
+        let e = self.extra.get("goal_error_m")?.as_f64()?;
+        let (x, y) = (g.first()?.as_f64()?, g.get(1)?.as_f64()?);
+        Some(format!(
+            "({x:.3}, {y:.3}) m; the object's origin ended {e:.3} m from it"
+        ))
+    }
+
+    /// `robot: walked N footsteps, the waist moved ... and turned ...`, when it stepped.
+    fn robot_motion(&self) -> Option<String> {
+        let steps = self.extra.get("steps")?.as_u64()?;
+        if steps == 0 {
+            return None;
+        }
+        let d = self.extra.get("robot_displacement_m")?.as_array()?;
+        let (x, y) = (d.first()?.as_f64()?, d.get(1)?.as_f64()?);
+        let yaw = self.extra.get("robot_yaw_rad")?.as_f64()?;
+        Some(format!(
+            "walked {steps} footsteps; the waist moved {:.3} m (x {x:+.3}, y {y:+.3} m) and turned {:+.1} deg",
+            x.hypot(y),
+            yaw.to_degrees()
+        ))
     }
 
     /// The last line of the human summary, stable for scripts: `SUCCESS: WHY` or
