@@ -76,15 +76,15 @@ impl WalkMeter {
                 (false, _) => self.anchor[i] = None,
             }
         }
-        if loaded[0] != loaded[1] {
-            if let Some(z) = gt.zmp_m {
-                let i = if loaded[0] { 0 } else { 1 };
-                let z = z.xy();
-                let c = margin_m(CONSERVATIVE_SOLE, &feet[i], i == 0, &z);
-                let w = margin_m(WHOLE_SOLE, &feet[i], i == 0, &z);
-                self.min_margin_conservative_m = self.min_margin_conservative_m.min(c);
-                self.min_margin_sole_m = self.min_margin_sole_m.min(w);
-            }
+        if loaded[0] != loaded[1]
+            && let Some(z) = gt.zmp_m
+        {
+            let i = if loaded[0] { 0 } else { 1 };
+            let z = z.xy();
+            let c = margin_m(CONSERVATIVE_SOLE, &feet[i], i == 0, &z);
+            let w = margin_m(WHOLE_SOLE, &feet[i], i == 0, &z);
+            self.min_margin_conservative_m = self.min_margin_conservative_m.min(c);
+            self.min_margin_sole_m = self.min_margin_sole_m.min(w);
         }
     }
 }

@@ -122,10 +122,10 @@ pub fn run_walk(root: &Path, trial: &WalkTrial) -> Result<WalkReport, String> {
         }
         Ok(())
     })();
-    if let Err(e) = result {
-        if e != "fell" {
-            error = Some(e);
-        }
+    if let Err(e) = result
+        && e != "fell"
+    {
+        error = Some(e);
     }
     let feet = ["LLEG_FT", "RLEG_FT"].map(|n| robot.world().frame_pose(n).unwrap_or_default());
     let mid = middle_frame(&feet);

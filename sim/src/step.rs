@@ -85,10 +85,10 @@ impl World {
         };
         let t = self.time_s;
         for (d, _) in &self.disturbances {
-            if let Disturbance::RobotForce { link, .. } = d {
-                if let Some(l) = r.model.link_index(link) {
-                    self.phys.bodies[r.body.link_body[l]].reset_forces(true);
-                }
+            if let Disturbance::RobotForce { link, .. } = d
+                && let Some(l) = r.model.link_index(link)
+            {
+                self.phys.bodies[r.body.link_body[l]].reset_forces(true);
             }
         }
         for (d, _) in &self.disturbances {
@@ -98,12 +98,11 @@ impl World {
                 force_n,
                 link,
             } = d
+                && t >= *start_s
+                && t < *start_s + *duration_s
+                && let Some(l) = r.model.link_index(link)
             {
-                if t >= *start_s && t < *start_s + *duration_s {
-                    if let Some(l) = r.model.link_index(link) {
-                        self.phys.bodies[r.body.link_body[l]].add_force(from_na(force_n), true);
-                    }
-                }
+                self.phys.bodies[r.body.link_body[l]].add_force(from_na(force_n), true);
             }
         }
     }

@@ -222,21 +222,13 @@ impl ExecuteStrategy {
         let walking = CycleWalking {
             goal,
             stance_in_object: flat0.inverse() * middle_frame(&stance),
+            heading0_rad,
         };
         let CyclePlan {
             plan,
             corr,
             first_step_end_s,
-        } = begin_cycle(
-            m,
-            &strat.motion,
-            heading0_rad,
-            &pair,
-            &conv,
-            t0,
-            true,
-            &walking,
-        )?;
+        } = begin_cycle(m, &strat.motion, &pair, &conv, t0, true, &walking)?;
         // Operational direction of eq. (29): against the hands' motion over the strategy's
         // first step, the motion that loads the object first (raise: the weight; translate:
         // friction; rotate about an edge: the tipping moment, whose force at the hands is along
@@ -488,7 +480,6 @@ impl ExecuteStrategy {
                 match begin_cycle(
                     m,
                     &run.motion,
-                    run.heading0_rad,
                     &run.pair,
                     &run.conv,
                     t0,

@@ -48,7 +48,6 @@ impl From<String> for CycleRefused {
 pub(crate) fn begin_cycle(
     m: &mut MissionContext,
     motion: &MotionSpec,
-    heading0_rad: f64,
     pair: &GraspPair,
     conv: &HandConvention,
     t0: f64,
@@ -61,7 +60,7 @@ pub(crate) fn begin_cycle(
     if motion.keep_heading {
         // The heading lost since the strategy started, taken back by the cycle's last turn
         // about the vertical, at most half of it (its reach was planned for that turn).
-        let lost = wrap_angle(pose0.rotation.euler_angles().2 - heading0_rad);
+        let lost = wrap_angle(pose0.rotation.euler_angles().2 - walking.heading0_rad);
         if let Some(Step::Rotate(r)) = steps
             .iter_mut()
             .rev()
@@ -183,13 +182,16 @@ pub(crate) fn begin_cycle(
     })
 }
 
-/// What a cycle's walk step needs from the strategy run.
+/// What a cycle needs from the strategy run beyond its motion: the starting heading, the goal
+/// and the starting stance.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct CycleWalking {
     /// The mission's goal for the object's frame origin, world, m (only x and y count).
     pub goal: Option<Vector3<f64>>,
     /// The feet's middle frame in the object's frame when the strategy started (`to: stance`).
     pub stance_in_object: Isometry3<f64>,
+    /// The object's heading when the strategy started, rad (`keep_heading`).
+    pub heading0_rad: f64,
 }
 
 /// The cycle's walk step, if any: its start and end times and the step.
