@@ -526,6 +526,18 @@ impl ExecuteStrategy {
                                 run.cycle
                             ),
                         );
+                        // With a goal, ending short of it is not success.
+                        if let Some((d, false)) = goal_left {
+                            let name = run.name.clone();
+                            Self::stop(ctx);
+                            self.run = None;
+                            let _ = ctx.write(&self.failure_out, Rc::from("goal_not_reached"));
+                            return fail(
+                                ctx,
+                                "execute_strategy",
+                                format!("{name}: out of reach {d:.3} m short of the goal"),
+                            );
+                        }
                     }
                     Err(e) => {
                         let name = run.name.clone();
