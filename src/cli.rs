@@ -20,6 +20,7 @@ Examples:
   bt-run trees/carry.yaml --object drawer --seed 7 --max-time 120
   bt-run trees/carry.yaml --object garbage_box --plot /tmp/figs
   bt-run trees/decide.yaml --object pc_case --json      # decide only (probes), no execution
+  bt-run trees/carry.yaml --object cupboard --replay /tmp/cupboard.html   # 3-D replay page
   bt-run trees/tumble.yaml --object panel               # tumbling, a YAML-only strategy
   bt-run --list-nodes
   bt-run trees/examples/hello.yaml --dot | dot -Tsvg > hello.svg
@@ -38,8 +39,8 @@ status change and blackboard write on stderr.
 Exit codes:
   0  the tree succeeded
   1  the tree failed (or was halted at --max-time, or the robot fell)
-  2  bad input: unreadable or invalid tree, bad option, trace or figure file already exists,
-     figures that cannot be written";
+  2  bad input: unreadable or invalid tree, bad option, trace, figure or replay file already
+     exists, figures or replay that cannot be written";
 
 /// Runs a haul mission tree (YAML behaviour tree) in simulation time.
 #[derive(Parser, Debug)]
@@ -57,7 +58,7 @@ pub struct Args {
     /// Write every status change and blackboard write as JSON lines to FILE.
     #[arg(long, value_name = "FILE")]
     pub trace: Option<PathBuf>,
-    /// Overwrite the --trace file and the --plot figures if they exist (by default an existing
+    /// Overwrite the --trace file, the --plot figures and the --replay file if they exist (by default an existing
     /// file is never touched).
     #[arg(long)]
     pub force: bool,
@@ -69,6 +70,16 @@ pub struct Args {
     /// files of these names are not overwritten unless --force.
     #[arg(long, value_name = "DIR")]
     pub plot: Option<PathBuf>,
+    /// After the run (also a failed one) write FILE.html: one self-contained page (no network
+    /// needed) that replays the mission: the robot, the object, hand forces, ZMP, CoM and
+    /// support polygon in 3-D (orbit camera, follow-robot toggle); the tree with every node
+    /// coloured by its status at the cursor (click a node to jump to its next status change)
+    /// and the blackboard then; a timeline (play, pause, 0.25x-8x, scrub) with markers for
+    /// probe verdicts, cycles, re-grasps and motion errors; hand-force, x_h/θ_h and ZMP plots.
+    /// Sampled at 50 Hz (about 1 MB for a 40 s mission). Needs --object. An existing FILE is
+    /// not overwritten unless --force (checked before the run).
+    #[arg(long, value_name = "FILE.html")]
+    pub replay: Option<PathBuf>,
     /// Print the summary as one JSON object.
     #[arg(long)]
     pub json: bool,
@@ -185,6 +196,14 @@ pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
             ));
         }
     }
+    if let Some(p) = &args.replay {
+        if args.object.is_none() {
+            return bad_input("--replay needs --object: only a simulated mission has a scene");
+        }
+        if let Err(e) = crate::replay::check_target(p, args.force) {
+            return bad_input(e);
+        }
+    }
     if args.object.is_some() && !hook.has_simulator() {
         eprintln!(
             "bt-run: warning: this build has no simulator; --object is ignored and only built-in nodes exist"
@@ -219,16 +238,23 @@ pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
         Ok(w) => w,
         Err(e) => return bad_input(format!("cannot build the world: {e}")),
     };
+    let mut capture = args
+        .replay
+        .as_ref()
+        .map(|_| crate::replay::Capture::start(&tree));
+    if let Some(Err(e)) = capture.as_ref().map(|_| world.start_replay()) {
+        return bad_input(format!("cannot record the replay: {e}"));
+    }
     let opts = RunOptions {
         dt_s: hook.tick_period_s(),
         max_time_s: args.max_time,
     };
-    let outcome = run(
-        &mut tree,
-        world.as_mut(),
-        &opts,
+    let mut tee = crate::replay::Tee::new(
         trace_out.as_mut().map(|w| w as &mut dyn Write),
+        capture.as_mut().map(|c| &mut c.trace),
     );
+    let outcome = run(&mut tree, world.as_mut(), &opts, tee.writer());
+    drop(tee);
     if let Some(Err(e)) = trace_out.as_mut().map(Write::flush) {
         eprintln!("bt-run: cannot write the trace: {e}");
     }
@@ -240,6 +266,36 @@ pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
         eprintln!("bt-run: {e}");
     }
     let plot_failed = matches!(plots, Some(Err(_)));
+    let replay_failed = match (&args.replay, &capture) {
+        (Some(path), Some(c)) => {
+            let meta = crate::replay::Meta {
+                tree: tree_path.display().to_string(),
+                object: args.object.clone(),
+                seed: args.seed,
+                noise: args.noise,
+            };
+            let world_json = world.replay_json();
+            match c.write(
+                path,
+                args.force,
+                &tree,
+                world_json,
+                &meta,
+                outcome.as_ref().ok(),
+            ) {
+                Ok(bytes) if !args.json => {
+                    println!("replay: {} ({} kB)", path.display(), bytes.div_ceil(1000));
+                    false
+                }
+                Ok(_) => false,
+                Err(e) => {
+                    eprintln!("bt-run: {e}");
+                    true
+                }
+            }
+        }
+        _ => false,
+    };
     let plots = plots.and_then(Result::ok);
     let outcome = match outcome {
         Ok(o) => o,
@@ -248,7 +304,7 @@ pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
             for p in plots.iter().flatten() {
                 eprintln!("bt-run: figure {}", p.display());
             }
-            return ExitCode::from(if plot_failed { 2 } else { 1 });
+            return ExitCode::from(if plot_failed || replay_failed { 2 } else { 1 });
         }
     };
     let wall_s = wall.elapsed().as_secs_f64();
@@ -279,7 +335,7 @@ pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
         }
         println!("{}", outcome.to_line(wall_s));
     }
-    if plot_failed {
+    if plot_failed || replay_failed {
         ExitCode::from(2)
     } else if outcome.status == Status::Success {
         ExitCode::SUCCESS

@@ -9,11 +9,13 @@
 //! - [`sim_world`]: that simulated robot, its controller and the robot leaves as a world for
 //!   the runner (`bt-run --object`).
 //! - [`sweep`]: the `sweep` tool, decisions on random objects judged by statics.
+//! - [`replay`]: `bt-run --replay`, the self-contained HTML replay of a run.
 
 #![warn(missing_docs)]
 
 pub mod cli;
 pub mod plot;
+pub mod replay;
 pub mod runner;
 pub mod sim_robot;
 pub mod sim_world;

@@ -63,6 +63,10 @@ pub struct SimWorld {
     object_samples: Vec<ObjectSample>,
     /// Highest lowest-corner height over the run, m (`object_max_lift_m`).
     max_lowest_corner_z_m: f64,
+    /// The robot description, for the replay's drawn links.
+    urdf: PathBuf,
+    /// `bt-run --replay`: ground-truth poses and controller signals (drawing only).
+    replay: Option<crate::replay::Recorder>,
 }
 
 /// A verdict lies about the physics if the object did not move so: the thresholds below say
@@ -315,6 +319,8 @@ fn build(root: &Path, object: &str, seed: u64, noise: bool) -> Result<SimWorld, 
         object_start,
         object_samples: Vec::new(),
         max_lowest_corner_z_m: 0.0,
+        urdf,
+        replay: None,
     };
     world.observe(truth.time_s, truth.object.as_ref());
     Ok(world)
@@ -371,6 +377,15 @@ impl World<MissionContext> for SimWorld {
                 .map_err(|e| e.to_string())?;
             let truth = self.robot.world().ground_truth();
             self.observe(truth.time_s, truth.object.as_ref());
+            if let Some(r) = self.replay.as_mut() {
+                let record = self.ctx.record.samples.last();
+                r.observe(
+                    self.robot.world(),
+                    &truth,
+                    self.ctx.controller.state(),
+                    record,
+                );
+            }
             if truth.fell {
                 break;
             }
@@ -423,6 +438,37 @@ impl World<MissionContext> for SimWorld {
             ),
         );
         m
+    }
+
+    /// Records the robot's drawn links (from the URDF), the object's boxes, and from now on a
+    /// frame every 20 ms ([`crate::replay::Recorder`]).
+    fn start_replay(&mut self) -> Result<(), String> {
+        let scene = crate::replay::scene::RobotScene::from_urdf_file(&self.urdf)?;
+        let world = self.robot.world();
+        let object = world
+            .object_view()
+            .map_or(Value::Null, crate::replay::scene::object_json);
+        let mut r = crate::replay::Recorder::new(scene, object);
+        let truth = world.ground_truth();
+        r.observe(
+            world,
+            &truth,
+            self.ctx.controller.state(),
+            self.ctx.record.samples.last(),
+        );
+        self.replay = Some(r);
+        Ok(())
+    }
+
+    /// The recorder's data and the controller's events and the notes as markers.
+    fn replay_json(&self) -> Option<Value> {
+        let mut v = self.replay.as_ref()?.to_json();
+        let markers = crate::replay::world_markers::world_markers(
+            &self.ctx.controller.state().events,
+            &self.ctx.record.notes,
+        );
+        v["world_markers"] = Value::Array(markers);
+        Some(v)
     }
 
     /// The paper's Figs. 10, 11 and 15 from the mission record (see [`crate::plot`]).

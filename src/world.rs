@@ -27,6 +27,16 @@ pub trait World<C> {
             dir.display()
         ))
     }
+    /// Starts recording a replay (`bt-run --replay`, see [`crate::replay`]); call before the
+    /// first tick. A world that has nothing to draw says so.
+    fn start_replay(&mut self) -> Result<(), String> {
+        Err("this world records no replay (run with --object)".into())
+    }
+    /// The recorded replay's world part (`scene`, `frames`, `support`, `footsteps`,
+    /// `world_markers`; see [`crate::replay`]), `None` when not recording.
+    fn replay_json(&self) -> Option<Value> {
+        None
+    }
 }
 
 /// What `bt-run` is built with: which leaves exist and how a world is made.

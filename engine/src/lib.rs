@@ -47,5 +47,6 @@ pub use status::Status;
 pub use trace::{Cause, TraceEvent};
 pub use tree::Tree;
 pub use value::{PortType, Pose, Value};
+pub use view::NodeInfo;
 
 mod value;

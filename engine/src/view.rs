@@ -6,6 +6,25 @@ use std::fmt::Write;
 use crate::status::Status;
 use crate::tree::{Kind, Tree};
 
+/// One node of a loaded tree, for viewers that draw it (`bt-run --replay`): its trace path,
+/// type, name, depth and children, in pre-order (the node index of trace events).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct NodeInfo {
+    /// Trace path (`Main/carry/probe`), as in the trace's `node` field.
+    pub path: String,
+    /// Node type (`sequence`, `grasp`, `subtree`, ...).
+    pub type_name: String,
+    /// The node's `name`, if it has one.
+    pub name: Option<String>,
+    /// Depth below the root (0).
+    pub depth: u32,
+    /// Indices of its children, in order.
+    pub children: Vec<u32>,
+    /// `subtree`, `state_machine`, `state`, `control` (2+ children or any control node),
+    /// `decorator` (one child) or `leaf`.
+    pub kind: &'static str,
+}
+
 fn mark(s: Status) -> &'static str {
     match s {
         Status::Idle => "-",
@@ -17,6 +36,31 @@ fn mark(s: Status) -> &'static str {
 }
 
 impl<C> Tree<C> {
+    /// Every node's [`NodeInfo`], in pre-order (index = node index).
+    pub fn node_infos(&self) -> Vec<NodeInfo> {
+        self.meta
+            .iter()
+            .zip(&self.nodes)
+            .map(|(m, n)| NodeInfo {
+                path: m.path.to_string(),
+                type_name: m.type_name.to_string(),
+                name: m.name.as_ref().map(|x| x.to_string()),
+                depth: m.depth,
+                children: (0..n.count as usize)
+                    .map(|k| self.child_ids[n.first as usize + k])
+                    .collect(),
+                kind: match n.kind {
+                    Kind::SubTree => "subtree",
+                    Kind::StateMachine { .. } => "state_machine",
+                    Kind::State => "state",
+                    _ if n.count > 1 => "control",
+                    _ if n.count == 1 => "decorator",
+                    _ => "leaf",
+                },
+            })
+            .collect()
+    }
+
     /// The last tick as an indented tree of the nodes it visited or halted, one per line:
     /// `[*] type "name"` with what the node returned (`*` running, `+` success, `x` failure,
     /// `~` skipped), and `(halted)` after a node that was running and was halted during the tick
