@@ -34,7 +34,7 @@ HaulReplay.plots = (function (NS) {
     this.canvas.width = Math.round(w * dpr);
     this.canvas.height = Math.round(h * dpr);
     this.w = w; this.h = h; this.dpr = dpr;
-    this.pad = { l: 38, r: this.unit2 ? 38 : 8, t: 6, b: 16 };
+    this.pad = { l: 38, r: this.unit2 ? 38 : 8, t: 15, b: 16 };
     this.ranges = [range(this.list.filter(function (s) { return !s.axis; })),
       range(this.list.filter(function (s) { return s.axis; }))];
     this.drawBase();
@@ -107,7 +107,7 @@ HaulReplay.plots = (function (NS) {
       const v = s.values[f];
       const label = s.label + " " + (isFinite(v) ? v.toFixed(1) : "-");
       c.fillStyle = s.color;
-      c.fillText(label, lx, this.pad.t + 10);
+      c.fillText(label, lx, 10);
       lx += c.measureText(label).width + 10;
     }
   };

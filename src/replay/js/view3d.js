@@ -13,7 +13,7 @@ HaulReplay.view = (function (NS, THREE) {
   const arrows = [];      // [left measured, left target, right measured, right target]
   let zmpDot, zmpRef, comDot, comLine, supportLine, supportFill;
   let follow = true, lastWaist = null;
-  const FORCE_M_PER_N = 0.005, FORCE_MAX_M = 0.9;
+  const FORCE_M_PER_N = 0.008, FORCE_MAX_M = 0.9;
 
   function linkColor(name) {
     if (/LEG_LINK5$/.test(name)) return 0x2b2f36;
@@ -127,9 +127,9 @@ HaulReplay.view = (function (NS, THREE) {
     renderer.shadowMap.enabled = true;
     renderer.shadowMap.type = THREE.PCFSoftShadowMap;
     container.appendChild(renderer.domElement);
-    scene.add(new THREE.HemisphereLight(0xffffff, 0x8a8f99, 1.6));
+    scene.add(new THREE.HemisphereLight(0xffffff, 0x8a8f99, 1.3));
     const sun = new THREE.DirectionalLight(0xffffff, 2.2);
-    sun.position.set(2.5, -3, 5);
+    sun.position.set(1.2, -1.6, 5);
     sun.castShadow = true;
     sun.shadow.mapSize.set(2048, 2048);
     const sc = sun.shadow.camera;
@@ -156,16 +156,38 @@ HaulReplay.view = (function (NS, THREE) {
     V.resize(container);
   };
 
-  // Looks at the robot and the object from the robot's right, a little in front and above.
+  // Bounds [min, max] (x, y, z, m) of the robot's link origins and the object's boxes at the
+  // first frame.
+  function firstBounds() {
+    const lo = [Infinity, Infinity, 0], hi = [-Infinity, -Infinity, 1.5];
+    const grow = function (p, r) {
+      for (let k = 0; k < 3; k++) { lo[k] = Math.min(lo[k], p[k] - r[k]); hi[k] = Math.max(hi[k], p[k] + r[k]); }
+    };
+    for (let i = 0; i < links.length; i++) {
+      grow([NS.get("links", 0, 7 * i) / 1000, NS.get("links", 0, 7 * i + 1) / 1000, NS.get("links", 0, 7 * i + 2) / 1000], [0.1, 0.1, 0.1]);
+    }
+    const o = scene3 && scene3.object;
+    if (o && Array.isArray(o.boxes)) {
+      const op = [NS.get("object", 0, 0) / 1000, NS.get("object", 0, 1) / 1000, NS.get("object", 0, 2) / 1000];
+      for (const b of o.boxes) {
+        grow([op[0] + b.center_mm[0] / 1000, op[1] + b.center_mm[1] / 1000, op[2] + b.center_mm[2] / 1000],
+          [b.size_mm[0] / 2000, b.size_mm[1] / 2000, b.size_mm[2] / 2000]);
+      }
+    }
+    if (!isFinite(lo[0])) { lo[0] = -0.5; lo[1] = -0.5; hi[0] = 0.5; hi[1] = 0.5; }
+    return [lo, hi];
+  }
+
+  // Frames the robot and the object, seen from the robot's right, a little in front and above.
   V.resetCamera = function () {
-    const w = waist(0) || new THREE.Vector3();
-    let ox = w.x + 0.5;
-    if (objectGroup) ox = objectGroup.position.x || ox;
-    const target = new THREE.Vector3((w.x + ox) / 2, w.y, 0.65);
-    camera.position.set(target.x + 1.3, target.y - 2.6, 1.5);
+    const b = firstBounds(), lo = b[0], hi = b[1];
+    const size = Math.max(hi[0] - lo[0], hi[2] - lo[2], 1.2);
+    const target = new THREE.Vector3((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, 0.45 * hi[2]);
+    const dir = new THREE.Vector3(0.42, -1, 0.3).normalize();
+    camera.position.copy(target).addScaledVector(dir, 2.0 * size);
     controls.target.copy(target);
     controls.update();
-    lastWaist = w.clone();
+    lastWaist = waist(0) || new THREE.Vector3();
   };
 
   V.setFollow = function (on) { follow = on; };
@@ -240,7 +262,7 @@ HaulReplay.view = (function (NS, THREE) {
     }
     if (w) {
       lastWaist = w;
-      V.sun.position.set(w.x + 2.5, w.y - 3, 5);
+      V.sun.position.set(w.x + 1.2, w.y - 1.6, 5);
       V.sun.target.position.set(w.x, w.y, 0);
     }
   };
