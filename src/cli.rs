@@ -249,12 +249,16 @@ pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
         dt_s: hook.tick_period_s(),
         max_time_s: args.max_time,
     };
-    let mut tee = crate::replay::Tee::new(
-        trace_out.as_mut().map(|w| w as &mut dyn Write),
-        capture.as_mut().map(|c| &mut c.trace),
+    let outcome = run(
+        &mut tree,
+        world.as_mut(),
+        &opts,
+        crate::replay::Tee::new(
+            trace_out.as_mut().map(|w| w as &mut dyn Write),
+            capture.as_mut().map(|c| &mut c.trace),
+        )
+        .writer(),
     );
-    let outcome = run(&mut tree, world.as_mut(), &opts, tee.writer());
-    drop(tee);
     if let Some(Err(e)) = trace_out.as_mut().map(Write::flush) {
         eprintln!("bt-run: cannot write the trace: {e}");
     }
