@@ -105,7 +105,18 @@ HaulReplay.view = (function (NS, THREE) {
     lg.setAttribute("position", new THREE.Float32BufferAttribute(new Float32Array(6), 3));
     comLine = new THREE.Line(lg, new THREE.LineBasicMaterial({ color: 0x3b7dd8 }));
     supportLine = flatLoop(0x20a060, 64);
-    for (const o of [zmpDot, zmpRef, comDot, comLine, supportLine]) scene.add(o);
+    const fg = new THREE.BufferGeometry();
+    fg.setAttribute("position", new THREE.Float32BufferAttribute(new Float32Array(3 * 3 * 64), 3));
+    fg.setDrawRange(0, 0);
+    supportFill = new THREE.Mesh(fg, new THREE.MeshBasicMaterial({
+      color: 0x20a060, transparent: true, opacity: 0.22, side: THREE.DoubleSide, depthWrite: false,
+    }));
+    // The ground projections show through the feet: drawn last, without the depth test.
+    [supportFill, supportLine, zmpRef, zmpDot, comDot].forEach(function (o, k) {
+      o.material.depthTest = false;
+      o.renderOrder = 10 + k;
+    });
+    for (const o of [zmpDot, zmpRef, comDot, comLine, supportLine, supportFill]) scene.add(o);
     for (const f of raw.footsteps || []) {
       const loop = flatLoop(f.side === "left" ? 0x7b4fc9 : 0xd07a1f, 4);
       const w = (f.size_mm || [230, 130])[0] / 2000, h = (f.size_mm || [230, 130])[1] / 2000;
@@ -252,6 +263,15 @@ HaulReplay.view = (function (NS, THREE) {
     sp.needsUpdate = true;
     supportLine.geometry.setDrawRange(0, n);
     supportLine.geometry.computeBoundingSphere();
+    // The hull is convex: a triangle fan from its first vertex fills it.
+    const fp = supportFill.geometry.attributes.position;
+    let k = 0;
+    for (let i = 1; i + 1 < n; i++) {
+      for (const j of [0, i, i + 1]) fp.setXYZ(k++, poly[2 * j] / 1000, poly[2 * j + 1] / 1000, 0.002);
+    }
+    fp.needsUpdate = true;
+    supportFill.geometry.setDrawRange(0, k);
+    supportFill.geometry.computeBoundingSphere();
     const w = waist(f);
     if (follow && w && lastWaist) {
       const d = w.clone().sub(lastWaist);
