@@ -76,7 +76,7 @@ pub struct Args {
     /// coloured by its status at the cursor (click a node to jump to its next status change)
     /// and the blackboard then; a timeline (play, pause, 0.25x-8x, scrub) with markers for
     /// probe verdicts, cycles, re-grasps and motion errors; hand-force, x_h/θ_h and ZMP plots.
-    /// Sampled at 50 Hz (about 1 MB for a 40 s mission). Needs --object. An existing FILE is
+    /// Sampled at 50 Hz (under 2 MB for a 40 s mission). Needs --object. An existing FILE is
     /// not overwritten unless --force (checked before the run).
     #[arg(long, value_name = "FILE.html")]
     pub replay: Option<PathBuf>,

@@ -23,7 +23,7 @@ use super::quant::{Channels, dn, e4, mm, quat};
 use super::scene::{RobotScene, SOLE_LINKS};
 use super::support::{Footstep, support_polygon_mm};
 
-/// Frame spacing, s (50 Hz: smooth enough to watch, a 40 s mission stays near 1 MB).
+/// Frame spacing, s (50 Hz: smooth enough to watch; a 40 s mission is under 2 MB with the page).
 pub const SAMPLE_PERIOD_S: f64 = 0.02;
 
 /// Records replay frames while the simulation runs.

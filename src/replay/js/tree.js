@@ -72,18 +72,6 @@ HaulReplay.tree = (function (NS) {
     setTimeout(function () { row.classList.remove("flash"); }, 600);
   };
 
-  // Unfolds the ancestors of node `i` so that it shows.
-  T.reveal = function (i) {
-    let li = items[i] && items[i].parentElement && items[i].parentElement.closest("li");
-    while (li) {
-      if (li.classList.contains("collapsed")) {
-        li.classList.remove("collapsed");
-        li.querySelector(".twist").textContent = "\u25be";
-      }
-      li = li.parentElement && li.parentElement.closest("li");
-    }
-  };
-
   // The statuses shown, by node path (what the browser test reads).
   T.shownStatuses = function () {
     const out = {};
