@@ -199,22 +199,76 @@ fn the_replay_page_works_in_headless_chromium() {
         .unwrap();
     assert_eq!(t.as_f64().unwrap(), t0 as f64 / 1000.0, "click on {node}");
 
+    // `]` jumps to the next marker: the first probe verdict comes after the grasp.
+    let next = b
+        .eval(
+            "document.dispatchEvent(new KeyboardEvent('keydown', {key: ']'})); \
+             [window.haulReplay.time(), window.haulReplay.markers().map(m => m.t_s)]",
+        )
+        .unwrap();
+    let after: Vec<f64> = serde_json::from_value(next[1].clone()).unwrap();
+    let want = after.iter().copied().find(|t| *t > t0 as f64 / 1000.0);
+    assert_eq!(next[0].as_f64(), want, "`]` from {t0} ms");
+
     // Playback advances the clock.
     b.eval(
         "window.haulReplay.setTime(1); window.haulReplay.setSpeed(8); window.haulReplay.play(true)",
     )
     .unwrap();
-    std::thread::sleep(Duration::from_millis(600));
-    let playing = b
-        .eval("window.haulReplay.time()")
-        .unwrap()
-        .as_f64()
-        .unwrap();
+    // Software WebGL draws a few frames a second: wait for the clock up to 10 s.
+    let mut playing = 1.0;
+    let until = Instant::now() + Duration::from_secs(10);
+    while playing <= 1.0 && Instant::now() < until {
+        std::thread::sleep(Duration::from_millis(100));
+        playing = b
+            .eval("window.haulReplay.time()")
+            .unwrap()
+            .as_f64()
+            .unwrap();
+    }
     b.eval("window.haulReplay.play(false)").unwrap();
-    assert!(playing > 1.0, "playback did not advance: {playing}");
+    assert!(
+        playing > 1.0,
+        "playback did not advance: {playing}; page errors {}, console {:?}",
+        b.eval("window.haulReplay.errors()").unwrap(),
+        b.errors
+    );
 
     let page_errors = b.eval("window.haulReplay.errors()").unwrap();
     assert_eq!(page_errors, serde_json::json!([]), "errors in the page");
+
+    // A run halted after its first tick: one frame, one tick of statuses; the page still works.
+    let tiny = out.join("decide_drawer_first_tick.html");
+    let run = Command::new(env!("CARGO_BIN_EXE_bt-run"))
+        .current_dir(root)
+        .args(["trees/decide.yaml", "--object", "drawer", "--max-time", "0"])
+        .args(["--force", "--replay"])
+        .arg(&tiny)
+        .output()
+        .expect("bt-run runs");
+    assert_eq!(
+        run.status.code(),
+        Some(1),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let url = format!("file://{}", tiny.canonicalize().unwrap().display());
+    b.open(
+        &url,
+        "!!(window.haulReplay && window.haulReplay.ready)",
+        Duration::from_secs(30),
+    )
+    .expect("the one-tick page loads");
+    let c = b.eval("window.haulReplay.counts()").unwrap();
+    assert_eq!(c["robotLinks"], drawn as u64);
+    b.eval("window.haulReplay.setTime(5); window.haulReplay.play(true)")
+        .unwrap();
+    let page_errors = b.eval("window.haulReplay.errors()").unwrap();
+    assert_eq!(
+        page_errors,
+        serde_json::json!([]),
+        "errors in the one-tick page"
+    );
     // A last round trip so that late console events are in.
     b.eval("1").unwrap();
     assert!(b.errors.is_empty(), "console errors: {:#?}", b.errors);

@@ -43,7 +43,7 @@
       if (lastWall !== null) setTime(ms + (now - lastWall) * speed);
       lastWall = now;
       if (ms >= NS.endMs) setPlaying(false);
-    } else {
+    } else if (NS.view.dirty()) {
       NS.view.render();
     }
     requestAnimationFrame(loop);
@@ -68,9 +68,24 @@
   document.getElementById("speed").addEventListener("change", function (ev) { speed = Number(ev.target.value) || 1; });
   document.getElementById("follow").addEventListener("change", function (ev) { NS.view.setFollow(ev.target.checked); });
   document.getElementById("reset-camera").addEventListener("click", function () { NS.view.resetCamera(); setTime(ms); });
+  // Keys: space plays / pauses, arrows step 0.1 s (1 s with shift), [ and ] jump to the
+  // previous / next marker.
   document.addEventListener("keydown", function (ev) {
-    if (ev.code === "Space" && ev.target.tagName !== "SELECT") { ev.preventDefault(); setPlaying(!playing); }
+    if (ev.target.tagName === "SELECT") return;
+    if (ev.code === "Space") { ev.preventDefault(); setPlaying(!playing); }
+    else if (ev.key === "ArrowLeft" || ev.key === "ArrowRight") {
+      ev.preventDefault();
+      setTime(ms + (ev.key === "ArrowLeft" ? -1 : 1) * (ev.shiftKey ? 1000 : 100));
+    } else if (ev.key === "[" || ev.key === "]") {
+      const ts = NS.timeline.markers().map(function (m) { return Math.round(m.t_s * 1000); });
+      const next = ev.key === "]" ? ts.find(function (t) { return t > ms; })
+        : ts.filter(function (t) { return t < ms; }).pop();
+      if (next !== undefined) setTime(next);
+    }
   });
+  for (const c of document.querySelectorAll("#plots canvas")) {
+    c.addEventListener("click", function (ev) { setTime(NS.plots.msAt(c, ev.offsetX)); });
+  }
   window.addEventListener("resize", function () {
     NS.view.resize(viewEl); NS.plots.layout(); NS.timeline.layout(); setTime(ms);
   });

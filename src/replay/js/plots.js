@@ -142,6 +142,13 @@ HaulReplay.plots = (function (NS) {
     P.layout();
   };
   P.layout = function () { for (const p of all) p.layout(); };
+  // The time under x (CSS px) of plot canvas `canvas`, ms.
+  P.msAt = function (canvas, x) {
+    const p = all.find(function (q) { return q.canvas === canvas; });
+    if (!p || !p.w) return 0;
+    const f = (x - p.pad.l) / (p.w - p.pad.l - p.pad.r);
+    return Math.max(0, Math.min(NS.endMs, Math.round(f * NS.endMs)));
+  };
   P.cursor = function (ms) { for (const p of all) p.cursor(ms); };
   return P;
 })(HaulReplay);

@@ -12,7 +12,7 @@ HaulReplay.view = (function (NS, THREE) {
   let objectGroup = null;
   const arrows = [];      // [left measured, left target, right measured, right target]
   let zmpDot, zmpRef, comDot, comLine, supportLine, supportFill;
-  let follow = true, lastWaist = null;
+  let follow = true, lastWaist = null, dirty = true;
   const FORCE_M_PER_N = 0.008, FORCE_MAX_M = 0.9;
 
   function linkColor(name) {
@@ -163,6 +163,7 @@ HaulReplay.view = (function (NS, THREE) {
     }
     controls = new THREE.OrbitControls(camera, renderer.domElement);
     controls.enableDamping = false;
+    controls.addEventListener("change", function () { dirty = true; });
     V.resetCamera();
     V.resize(container);
   };
@@ -204,6 +205,7 @@ HaulReplay.view = (function (NS, THREE) {
   V.setFollow = function (on) { follow = on; };
 
   V.resize = function (container) {
+    dirty = true;
     const w = Math.max(container.clientWidth, 10), h = Math.max(container.clientHeight, 10);
     renderer.setSize(w, h, false);
     camera.aspect = w / h;
@@ -287,7 +289,12 @@ HaulReplay.view = (function (NS, THREE) {
     }
   };
 
-  V.render = function () { if (renderer) renderer.render(scene, camera); };
+  // Renders now; software WebGL makes a frame costly, so the page renders only on a change.
+  V.render = function () {
+    if (renderer) renderer.render(scene, camera);
+    dirty = false;
+  };
+  V.dirty = function () { return dirty; };
 
   V.counts = function () {
     let meshes = 0;
