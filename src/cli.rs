@@ -58,8 +58,8 @@ pub struct Args {
     /// Write every status change and blackboard write as JSON lines to FILE.
     #[arg(long, value_name = "FILE")]
     pub trace: Option<PathBuf>,
-    /// Overwrite the --trace file, the --plot figures and the --replay file if they exist (by default an existing
-    /// file is never touched).
+    /// Overwrite the --trace file, the --plot figures and the --replay file if they exist (by
+    /// default an existing file is never touched).
     #[arg(long)]
     pub force: bool,
     /// After the run (also a failed one: the figures explain failures) write the paper's
@@ -76,8 +76,9 @@ pub struct Args {
     /// coloured by its status at the cursor (click a node to jump to its next status change)
     /// and the blackboard then; a timeline (play, pause, 0.25x-8x, scrub) with markers for
     /// probe verdicts, cycles, re-grasps and motion errors; hand-force, x_h/θ_h and ZMP plots.
-    /// Sampled at 50 Hz (under 2 MB for a 40 s mission). Needs --object. An existing FILE is
-    /// not overwritten unless --force (checked before the run).
+    /// Sampled at 50 Hz (under 2 MB for a 40 s mission). Needs the simulator (--object, or a
+    /// robot tree in the empty world). An existing FILE is not overwritten unless --force
+    /// (checked before the run).
     #[arg(long, value_name = "FILE.html")]
     pub replay: Option<PathBuf>,
     /// Print the summary as one JSON object.
@@ -214,8 +215,10 @@ pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
         }
     }
     if let Some(p) = &args.replay {
-        if args.object.is_none() {
-            return bad_input("--replay needs --object: only a simulated mission has a scene");
+        if !hook.has_simulator() {
+            return bad_input(
+                "--replay needs the simulator: --object NAME, or a tree with robot leaves",
+            );
         }
         if let Err(e) = crate::replay::check_target(p, args.force) {
             return bad_input(e);

@@ -388,6 +388,7 @@ impl World<MissionContext> for SimWorld {
                     &truth,
                     self.ctx.controller.state(),
                     record,
+                    self.ctx.controller.walk_plan(),
                 );
             }
             if truth.fell {
@@ -470,6 +471,7 @@ impl World<MissionContext> for SimWorld {
             &truth,
             self.ctx.controller.state(),
             self.ctx.record.samples.last(),
+            self.ctx.controller.walk_plan(),
         );
         self.replay = Some(r);
         Ok(())

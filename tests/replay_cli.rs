@@ -42,7 +42,7 @@ fn an_existing_replay_is_refused_before_the_run_and_force_replaces_it() {
         s(&d.join("x.html")),
     ]);
     assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("--replay needs --object"));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--replay needs the simulator"));
     let o = bt_run(&[
         "trees/decide.yaml",
         "--object",
@@ -104,4 +104,46 @@ fn the_same_run_gives_the_same_replay_bytes() {
     assert!(x == y, "two runs of the same seed gave different replays");
     let text = String::from_utf8(x).unwrap();
     assert!(text.contains(r#""seed":3"#) && text.contains(r#""noise":true"#));
+}
+
+/// The replay's data, read back out of the page.
+fn page_data(page: &str) -> serde_json::Value {
+    let start = page
+        .find(r#"id="haul-replay-data">"#)
+        .expect("the data element")
+        + 22;
+    let end = start + page[start..].find("</script>").expect("its end");
+    serde_json::from_str(&page[start..end]).expect("the data is JSON")
+}
+
+#[test]
+fn a_walk_in_the_empty_world_has_its_footsteps_with_landing_times() {
+    let d = scratch("walk");
+    let f = d.join("walk.html");
+    let o = bt_run(&[
+        "trees/examples/walk.yaml",
+        "--max-time",
+        "3",
+        "--replay",
+        s(&f),
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(1),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    let data = page_data(&std::fs::read_to_string(&f).unwrap());
+    assert!(data["object"].is_null() && data["scene"]["object"].is_null());
+    let steps = data["footsteps"].as_array().expect("footsteps");
+    assert!(steps.len() >= 4, "{steps:?}");
+    let landed: Vec<f64> = steps.iter().filter_map(|s| s["t_s"].as_f64()).collect();
+    assert!(
+        !landed.is_empty() && landed.iter().all(|t| *t > 0.0 && *t <= 3.0),
+        "{landed:?}"
+    );
+    assert!(landed.windows(2).all(|w| w[0] <= w[1]));
+    // Steps alternate feet and go forward.
+    assert_ne!(steps[0]["side"], steps[1]["side"]);
+    assert!(steps[1]["xyz_mm"][0].as_i64() > steps[0]["xyz_mm"][0].as_i64());
 }

@@ -14,6 +14,7 @@
 //! | `holding` | 2 | 1 while the left / right gripper holds |
 
 use haul_behaviors::control::controller::ControllerState;
+use haul_behaviors::control::gait::WalkPlan;
 use haul_behaviors::leaves::SignalSample;
 use haul_sim::GroundTruth;
 use nalgebra::Isometry3;
@@ -42,6 +43,9 @@ pub struct Recorder {
     /// `(first frame, polygon mm)`, one entry each time the polygon changes.
     support: Vec<(usize, Vec<i64>)>,
     footsteps: Vec<Footstep>,
+    /// The walk being followed: its start time, the index of its first step in `footsteps`,
+    /// and how many of its steps have landed.
+    walk: Option<(f64, usize, usize)>,
 }
 
 fn pose7(p: Option<Isometry3<f64>>) -> [i64; 7] {
@@ -69,6 +73,7 @@ impl Recorder {
             holding: Channels::new(2),
             support: Vec::new(),
             footsteps: Vec::new(),
+            walk: None,
         }
     }
 
@@ -77,21 +82,59 @@ impl Recorder {
         self.t_ms.frames()
     }
 
-    /// Adds a footstep (the walking controller's placements; none are made today).
+    /// Adds a footstep.
     pub fn add_footstep(&mut self, f: Footstep) {
         self.footsteps.push(f);
     }
 
-    /// Called every control period: records a frame if [`SAMPLE_PERIOD_S`] has passed since
-    /// the last one. `signal` is the mission record's last sample (x_h and θ_h).
+    /// Follows the controller's walk: a new plan adds its footsteps, each marked landed in the
+    /// period its swing ends.
+    fn follow_walk(&mut self, t: f64, plan: &WalkPlan) {
+        let start = plan.start_s();
+        if self.walk.is_none_or(|w| (w.0 - start).abs() > 1e-9) {
+            let size = match self.scene.soles[0].as_ref().map(|s| &s.shape) {
+                Some(super::scene::Shape::Box(b)) => [b.x, b.y],
+                _ => [0.23, 0.131],
+            };
+            self.walk = Some((start, self.footsteps.len(), 0));
+            for f in plan.footsteps() {
+                self.footsteps.push(Footstep {
+                    side: f.side.index(),
+                    planned_s: t,
+                    time_s: None,
+                    pose: f.pose,
+                    size_m: size,
+                });
+            }
+        }
+        if let Some((s, first, landed)) = self.walk {
+            let n = plan.steps_done(t).min(plan.footsteps().len());
+            for k in landed..n {
+                if let Some(f) = self.footsteps.get_mut(first + k) {
+                    f.time_s = Some(t);
+                }
+            }
+            self.walk = Some((s, first, n.max(landed)));
+        }
+    }
+
+    /// Called every control period: follows the walk `plan` (footsteps), and records a frame
+    /// if [`SAMPLE_PERIOD_S`] has passed since the last one. `signal` is the mission record's
+    /// last sample (x_h and θ_h).
     pub fn observe(
         &mut self,
         world: &haul_sim::World,
         truth: &GroundTruth,
         state: &ControllerState,
         signal: Option<&SignalSample>,
+        plan: Option<&WalkPlan>,
     ) {
         let t = truth.time_s;
+        if let Some(p) = plan
+            && t.is_finite()
+        {
+            self.follow_walk(t, p);
+        }
         if !t.is_finite() || t < self.next_s - 1e-9 {
             return;
         }

@@ -18,7 +18,7 @@
 //! | `scene` | robot links and their primitives, the soles, the object's boxes ([`scene`]) |
 //! | `frames` | poses and signals at 50 Hz, quantised and delta-coded ([`frames`]) |
 //! | `support` | `{frame, poly_mm}`: the support polygon from that frame on ([`support`]) |
-//! | `footsteps` | `{side, t_s, xyz_mm, quat, size_mm}` ([`support::Footstep`]; empty until the robot walks) |
+//! | `footsteps` | `{side, planned_s, t_s, xyz_mm, quat, size_mm}`: every step of every walk the controller planned, `t_s` its landing ([`support::Footstep`]; empty if the robot never walks) |
 //!
 //! Nothing in the file depends on the wall clock: the same run gives the same bytes.
 

@@ -11,13 +11,15 @@ use super::scene::{LinkShape, Shape};
 /// the robot's weight: a foot just touching down or lifting off is not support yet).
 pub const LOADED_FOOT_N: f64 = 10.0;
 
-/// One foot placement, drawn as the sole's rectangle on the floor.
+/// One foot placement of a walk, drawn as the sole's rectangle on the floor.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Footstep {
     /// 0 left, 1 right.
     pub side: usize,
-    /// Sim time the foot lands (or is planned to), s.
-    pub time_s: f64,
+    /// Sim time the walk that holds this step was planned, s (the step shows from then on).
+    pub planned_s: f64,
+    /// Sim time the foot landed there, s; `None` if it never did (the walk was cut short).
+    pub time_s: Option<f64>,
     /// The sole frame's world pose at landing.
     pub pose: Isometry3<f64>,
     /// The sole rectangle's length and width, m.
@@ -25,12 +27,15 @@ pub struct Footstep {
 }
 
 impl Footstep {
-    /// `{side: "left"|"right", t_s, xyz_mm, quat, size_mm}`: the replay's `footsteps` entries.
+    /// `{side: "left"|"right", planned_s, t_s, xyz_mm, quat, size_mm}` (`t_s` is the landing
+    /// time, `null` if the foot never landed): the replay's `footsteps` entries.
     pub fn to_json(&self) -> Value {
         let t = self.pose.translation.vector;
+        let ms = |s: f64| (s * 1000.0).round() / 1000.0;
         json!({
             "side": if self.side == 0 { "left" } else { "right" },
-            "t_s": (self.time_s * 1000.0).round() / 1000.0,
+            "planned_s": ms(self.planned_s),
+            "t_s": self.time_s.map(ms),
             "xyz_mm": [mm(t.x), mm(t.y), mm(t.z)],
             "quat": quat(&self.pose.rotation),
             "size_mm": [mm(self.size_m[0]), mm(self.size_m[1])],
@@ -138,11 +143,13 @@ mod tests {
         assert!(support_polygon_mm(&soles, poses, [Vector3::zeros(); 2]).is_empty());
         let f = Footstep {
             side: 1,
-            time_s: 1.23456,
+            planned_s: 0.5,
+            time_s: Some(1.23456),
             pose: Isometry3::identity(),
             size_m: [0.23, 0.131],
         };
         assert_eq!(f.to_json()["side"], "right");
         assert_eq!(f.to_json()["size_mm"], json!([230, 131]));
+        assert_eq!(f.to_json()["t_s"], json!(1.235));
     }
 }

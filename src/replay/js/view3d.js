@@ -11,6 +11,7 @@ HaulReplay.view = (function (NS, THREE) {
   const objectBoxes = [];
   let objectGroup = null;
   const arrows = [];      // [left measured, left target, right measured, right target]
+  const footsteps = [];   // {loop, fill, planned ms, landed ms or null}
   let zmpDot, zmpRef, comDot, comLine, supportLine, supportFill;
   let follow = true, lastWaist = null, dirty = true;
   const FORCE_M_PER_N = 0.008, FORCE_MAX_M = 0.9;
@@ -117,14 +118,37 @@ HaulReplay.view = (function (NS, THREE) {
       o.renderOrder = 10 + k;
     });
     for (const o of [zmpDot, zmpRef, comDot, comLine, supportLine, supportFill]) scene.add(o);
+    // Footsteps: shown from when their walk was planned, faint until the foot lands.
     for (const f of raw.footsteps || []) {
-      const loop = flatLoop(f.side === "left" ? 0x7b4fc9 : 0xd07a1f, 4);
-      const w = (f.size_mm || [230, 130])[0] / 2000, h = (f.size_mm || [230, 130])[1] / 2000;
+      if (!Array.isArray(f.xyz_mm)) continue;
+      const color = f.side === "left" ? 0x7b4fc9 : 0xd07a1f;
+      const size = f.size_mm || [230, 131];
+      const loop = flatLoop(color, 4);
+      loop.material.transparent = true;
+      const w = size[0] / 2000, h = size[1] / 2000;
       const p = loop.geometry.attributes.position;
       [[-w, -h], [w, -h], [w, h], [-w, h]].forEach(function (c, i) { p.setXYZ(i, c[0], c[1], 0.003); });
       loop.geometry.setDrawRange(0, 4);
+      const fill = new THREE.Mesh(new THREE.PlaneGeometry(2 * w, 2 * h),
+        new THREE.MeshBasicMaterial({ color: color, transparent: true, opacity: 0.18, depthWrite: false }));
+      fill.position.z = 0.0025;
+      loop.add(fill);
       setPose(loop, [f.xyz_mm[0], f.xyz_mm[1], 0], f.quat || [0, 0, 0, 10000]);
       scene.add(loop);
+      footsteps.push({
+        loop: loop, fill: fill,
+        planned: typeof f.planned_s === "number" ? Math.round(f.planned_s * 1000) : 0,
+        landed: typeof f.t_s === "number" ? Math.round(f.t_s * 1000) : null,
+      });
+    }
+  }
+
+  function placeFootsteps(ms) {
+    for (const s of footsteps) {
+      s.loop.visible = ms >= s.planned;
+      const down = s.landed !== null && ms >= s.landed;
+      s.loop.material.opacity = down ? 1 : 0.4;
+      s.fill.visible = down;
     }
   }
 
@@ -258,6 +282,7 @@ HaulReplay.view = (function (NS, THREE) {
     lp.setXYZ(0, cx, cy, 0.003); lp.setXYZ(1, cx, cy, cz);
     lp.needsUpdate = true;
     comLine.geometry.computeBoundingSphere();
+    placeFootsteps(NS.frameTimesMs[f] || 0);
     const poly = NS.supportAt(f);
     const sp = supportLine.geometry.attributes.position;
     const n = Math.min(poly.length / 2, 64);
@@ -301,7 +326,8 @@ HaulReplay.view = (function (NS, THREE) {
     for (const l of links) meshes += l.group.children.length;
     return {
       robotLinks: links.length, robotMeshes: meshes, objectBoxes: objectBoxes.length,
-      forceArrows: arrows.length, footsteps: (raw.footsteps || []).length,
+      forceArrows: arrows.length, footsteps: footsteps.length,
+      footstepsShown: footsteps.filter(function (s) { return s.loop.visible; }).length,
     };
   };
 
