@@ -8,7 +8,7 @@ use std::path::{Path, PathBuf};
 
 use haul::World;
 use haul::plot::panel::{EVENT, THRESHOLD};
-use haul::plot::{FIG10, FIG11, FIG15, FIGURES, FigureSpec, PlotError, fig10, fig11};
+use haul::plot::{FIG10, FIG11, FIG15, FIGURES, FigureSpec, PlotError, fig10, fig11, fig15};
 use haul::plot::{mission_figures, write_mission_plots};
 use haul_behaviors::leaves::{MissionRecord, SignalSample, VerdictRecord};
 use image::RgbImage;
@@ -53,6 +53,7 @@ fn synthetic_record() -> MissionRecord {
             target_force_n: [[-push, 0.0, -pull], [-push, 0.0, -pull]],
             hands_x_m: x,
             hands_pitch_rad: PITCH0_RAD + 0.001 * (t - TS_START_S).max(0.0),
+            balance: Default::default(),
         });
     }
     r.verdicts.push(VerdictRecord {
@@ -99,8 +100,9 @@ fn has_colour(img: &RgbImage, c: plotters::style::RGBColor) -> bool {
 #[test]
 fn three_figures_are_written_as_pngs_of_their_size_with_thresholds_and_verdicts() {
     let dir = scratch("three");
-    let written = write_mission_plots(&synthetic_record(), &dir).expect("figures written");
-    let expected: Vec<PathBuf> = FIGURES.iter().map(|f| dir.join(f.file_name)).collect();
+    let written = write_mission_plots(&synthetic_record(), &[], &dir).expect("figures written");
+    // The walking figures are drawn only for a run that walked; this record stands.
+    let expected: Vec<PathBuf> = FIGURES[..3].iter().map(|f| dir.join(f.file_name)).collect();
     assert_eq!(written, expected);
     for (path, spec) in written.iter().zip(FIGURES.iter()) {
         let img = decode_png(path, spec);
@@ -116,12 +118,12 @@ fn three_figures_are_written_as_pngs_of_their_size_with_thresholds_and_verdicts(
 fn a_second_call_refuses_to_overwrite_and_leaves_the_files_untouched() {
     let dir = scratch("twice");
     let record = synthetic_record();
-    let first = write_mission_plots(&record, &dir).expect("first call writes");
+    let first = write_mission_plots(&record, &[], &dir).expect("first call writes");
     let before: Vec<Vec<u8>> = first
         .iter()
         .map(|p| std::fs::read(p).expect("readable"))
         .collect();
-    let err = write_mission_plots(&record, &dir).expect_err("second call refuses");
+    let err = write_mission_plots(&record, &[], &dir).expect_err("second call refuses");
     assert_eq!(
         err,
         PlotError::Exists {
@@ -186,7 +188,7 @@ fn fig11_shows_changes_since_the_probe_start_against_the_thresholds() {
 fn absent_data_skips_figures_without_failing() {
     let dir = scratch("absent");
     assert_eq!(
-        write_mission_plots(&MissionRecord::default(), &dir),
+        write_mission_plots(&MissionRecord::default(), &[], &dir),
         Ok(vec![])
     );
     assert!(
@@ -197,8 +199,8 @@ fn absent_data_skips_figures_without_failing() {
     let mut r = synthetic_record();
     r.verdicts.clear();
     r.samples[10].hand_force_n[0][2] = f64::NAN;
-    assert_eq!(mission_figures(&r).len(), 2);
-    let written = write_mission_plots(&r, &dir).expect("written");
+    assert_eq!(mission_figures(&r, &[]).len(), 2);
+    let written = write_mission_plots(&r, &[], &dir).expect("written");
     assert_eq!(
         written,
         vec![dir.join(FIG10.file_name), dir.join(FIG15.file_name)]
@@ -291,4 +293,47 @@ fn bt_run_writes_the_figures_and_never_overwrites_without_force() {
     assert!(matches!(o.status.code(), Some(0 | 1)));
     decode_png(&fig15, &FIG15);
     assert_ne!(std::fs::read(&fig15).expect("readable"), before);
+}
+
+/// Fig. 15 shades and names the phases (each probe, the re-grasp, the execution, the release)
+/// in every panel, and the two hands of a row share one y scale.
+#[test]
+fn fig15_marks_the_phases_and_shares_the_y_scale_between_hands() {
+    let mut r = synthetic_record();
+    for s in &mut r.samples {
+        s.hand_force_n[1][0] *= 3.0; // the right hand pushes harder: its own range would differ
+    }
+    r.notes.push((
+        6.0,
+        "execute_strategy: push with grasp `low`, cycle(s) 1-1 of 1.00 s".into(),
+    ));
+    r.notes.push((
+        7.5,
+        "execute_strategy: push: cycle 1 of 1 done, the strategy is complete".into(),
+    ));
+    let fig = fig15::build(&r).expect("fig15");
+    for p in &fig.panels {
+        let spans: Vec<(&str, f64, f64)> = p
+            .spans
+            .iter()
+            .map(|s| (s.label.as_str(), s.from, s.to))
+            .collect();
+        assert_eq!(
+            spans,
+            vec![
+                ("probe: leaving_floor", LF_START_S, LF_VERDICT_S),
+                ("probe: tilt_slide", TS_START_S, TS_VERDICT_S),
+                ("re-grasp", TS_VERDICT_S, 6.0),
+                ("execute", 6.0, 7.5),
+                ("release", 7.5, 8.0),
+            ]
+        );
+    }
+    assert_eq!(fig.panels[0].y_range(), fig.panels[1].y_range());
+    assert_eq!(fig.panels[2].y_range(), fig.panels[3].y_range());
+    assert!(
+        fig.panels[0].y_range().start < -29.0,
+        "{:?}",
+        fig.panels[0].y_range()
+    );
 }

@@ -234,7 +234,7 @@ impl Controller {
         config.gait.validate().map_err(ControlError::BadConfig)?;
         let stabilizer = Stabilizer::new(config.stabilizer);
         let zmp = ZmpModifier::new(model.total_mass_kg())
-            .map_err(|e| ControlError::BadConfig(format!("{e:?}")))?;
+            .map_err(|e| ControlError::BadConfig(format!("{e}")))?;
         Ok(Controller {
             config,
             zmp,
@@ -448,7 +448,7 @@ impl Controller {
             self.force_ramp[i] = None;
             if let Some((est, _)) = &mut self.estimator[i] {
                 est.set_target_n(target.force)
-                    .map_err(|e| ControlError::BadRequest(format!("{e:?}")))?;
+                    .map_err(|e| ControlError::BadRequest(format!("{e}")))?;
             }
         } else {
             // The ramp starts a lead from now, so that preview control sees the plan before it
@@ -501,7 +501,7 @@ impl Controller {
         let r = DVector::from_column_slice((direction / norm).as_slice());
         hand_force_limit(&j, &tau0, &tau_max, &r)
             .map(|l| l.max_force_n)
-            .map_err(|e| ControlError::Service(format!("eq. (25) force limit: {e:?}")))
+            .map_err(|e| ControlError::Service(format!("eq. (25) force limit: {e}")))
     }
 
     /// Whether a hand's target force has reached the value last set.
@@ -514,7 +514,7 @@ impl Controller {
         self.impedance[side.index()] = if on {
             Some(
                 HandImpedance::new(self.config.impedance)
-                    .map_err(|e| ControlError::BadConfig(format!("{e:?}")))?,
+                    .map_err(|e| ControlError::BadConfig(format!("{e}")))?,
             )
         } else {
             None
@@ -548,9 +548,8 @@ impl Controller {
         mut params: ImpedanceParams,
     ) -> Result<(), ControlError> {
         params.dt_s = self.config.dt_s;
-        self.impedance[side.index()] = Some(
-            HandImpedance::new(params).map_err(|e| ControlError::BadConfig(format!("{e:?}")))?,
-        );
+        self.impedance[side.index()] =
+            Some(HandImpedance::new(params).map_err(|e| ControlError::BadConfig(format!("{e}")))?);
         Ok(())
     }
 
@@ -567,7 +566,7 @@ impl Controller {
             Some(r) => {
                 let est =
                     ForceEstimator::new(self.config.estimator, self.state.target_wrench[i].force)
-                        .map_err(|e| ControlError::BadConfig(format!("{e:?}")))?;
+                        .map_err(|e| ControlError::BadConfig(format!("{e}")))?;
                 Some((est, r))
             }
         };
@@ -588,7 +587,7 @@ impl Controller {
             &self.state.hand_pose,
             self.state.holding,
         )
-        .map_err(|e| ControlError::BadConfig(format!("{e:?}")))?;
+        .map_err(|e| ControlError::BadConfig(format!("{e}")))?;
         self.detector = Some((det, target));
         Ok(())
     }
@@ -640,7 +639,7 @@ impl Controller {
             };
             ControlError::OutOfReach {
                 side,
-                detail: format!("{e:?}"),
+                detail: format!("{e}"),
             }
         })
     }
