@@ -241,7 +241,13 @@ fn the_replay_page_works_in_headless_chromium() {
     let tiny = out.join("decide_drawer_first_tick.html");
     let run = Command::new(env!("CARGO_BIN_EXE_bt-run"))
         .current_dir(root)
-        .args(["trees/decide.yaml", "--object", "drawer", "--max-time", "0"])
+        .args([
+            "trees/decide.yaml",
+            "--object",
+            "drawer",
+            "--max-time",
+            "0.005",
+        ])
         .args(["--force", "--replay"])
         .arg(&tiny)
         .output()
