@@ -16,6 +16,8 @@ pub struct NodeInfo {
     pub type_name: String,
     /// The node's `name`, if it has one.
     pub name: Option<String>,
+    /// For a `subtree` node, the name of the tree it expands.
+    pub tree_name: Option<String>,
     /// Depth below the root (0).
     pub depth: u32,
     /// Indices of its children, in order.
@@ -45,6 +47,7 @@ impl<C> Tree<C> {
                 path: m.path.to_string(),
                 type_name: m.type_name.to_string(),
                 name: m.name.as_ref().map(|x| x.to_string()),
+                tree_name: m.tree_name.as_ref().map(|x| x.to_string()),
                 depth: m.depth,
                 children: (0..n.count as usize)
                     .map(|k| self.child_ids[n.first as usize + k])

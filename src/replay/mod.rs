@@ -11,7 +11,7 @@
 //! |---|---|
 //! | `format`, `haul_version`, `tree`, `object`, `seed`, `noise` | what made the file |
 //! | `status`, `reason`, `sim_time_s` | how the run ended (`null` if it errored) |
-//! | `nodes` | the tree in pre-order: `{path, type, name, depth, children, kind}` ([`haul_engine::NodeInfo`]) |
+//! | `nodes` | the tree in pre-order: `{path, type, name, tree, depth, children, kind}` (`tree`: a subtree's tree; [`haul_engine::NodeInfo`]) |
 //! | `status_changes` | `[t_ms, node, code]` in trace order, codes in [`trace::STATUS_CODES`] |
 //! | `blackboard_start`, `writes` | the blackboard before the first tick, then `[t_ms, key, value]` |
 //! | `markers` | `{t_s, kind, label}`: `verdict`, `decision`, `cycle`, `regrasp`, `motion`, `note` |
@@ -126,7 +126,7 @@ impl Capture {
             "reason": outcome.map(|o| o.reason.clone()),
             "sim_time_s": outcome.map(|o| o.sim_time_s),
             "nodes": nodes.iter().map(|n| json!({
-                "path": n.path, "type": n.type_name, "name": n.name,
+                "path": n.path, "type": n.type_name, "name": n.name, "tree": n.tree_name,
                 "depth": n.depth, "children": n.children, "kind": n.kind,
             })).collect::<Vec<_>>(),
             "status_changes": log.status,

@@ -124,6 +124,7 @@ mod tests {
             path: path.into(),
             type_name: type_name.into(),
             name: None,
+            tree_name: None,
             depth: 0,
             children: vec![],
             kind: "leaf",

@@ -29,6 +29,7 @@ HaulReplay.tree = (function (NS) {
     row.appendChild(twist);
     row.appendChild(text("span", "dot", ""));
     row.appendChild(text("span", "type" + (n.kind === "subtree" ? " kind-subtree" : ""), n.type));
+    if (n.tree) row.appendChild(text("span", "name kind-subtree", n.tree));
     if (n.name) row.appendChild(text("span", "name", n.name));
     li.appendChild(row);
     twist.addEventListener("click", function (ev) {
