@@ -24,6 +24,7 @@ Examples:
   bt-run trees/carry.yaml --object drawer --goal 1.6,0      # carry it until its origin is at (1.6, 0)
   bt-run trees/examples/walk.yaml --json                    # the robot alone walks 2 m and turns
   bt-run trees/decide.yaml --object pc_case --json      # decide only (probes), no execution
+  bt-run trees/carry.yaml --object cupboard --replay /tmp/cupboard.html   # 3-D replay page
   bt-run trees/tumble.yaml --object panel               # tumbling, a YAML-only strategy
   bt-run trees/examples/key_motion_shove.yaml --object drawer \\
          --strategies trees/examples/key_motion/strategies     # a key motion of your own
@@ -58,8 +59,8 @@ Exit codes:
   0  the tree succeeded
   1  the tree failed (or was halted at --max-time, or the robot fell)
   2  bad input: unreadable or invalid tree, object or strategy file, unknown object or
-     strategy name, bad option, trace or figure file already exists, figures that cannot
-     be written";
+     strategy name, bad option, trace, figure or replay file already exists, figures or
+     replay that cannot be written";
 
 /// Runs a haul mission tree (YAML behaviour tree) in simulation time.
 #[derive(Parser, Debug)]
@@ -93,8 +94,8 @@ pub struct Args {
     /// Write every status change and blackboard write as JSON lines to FILE.
     #[arg(long, value_name = "FILE")]
     pub trace: Option<PathBuf>,
-    /// Overwrite the --trace file and the --plot figures if they exist (by default an existing
-    /// file is never touched).
+    /// Overwrite the --trace file, the --plot figures and the --replay file if they exist (by
+    /// default an existing file is never touched).
     #[arg(long)]
     pub force: bool,
     /// After the run (also a failed one: the figures explain failures) write the paper's
@@ -105,6 +106,17 @@ pub struct Args {
     /// files of these names are not overwritten unless --force.
     #[arg(long, value_name = "DIR")]
     pub plot: Option<PathBuf>,
+    /// After the run (also a failed one) write FILE.html: one self-contained page (no network
+    /// needed) that replays the mission: the robot, the object, hand forces, ZMP, CoM and
+    /// support polygon in 3-D (orbit camera, follow-robot toggle); the tree with every node
+    /// coloured by its status at the cursor (click a node to jump to its next status change)
+    /// and the blackboard then; a timeline (play, pause, 0.25x-8x, scrub) with markers for
+    /// probe verdicts, cycles, re-grasps and motion errors; hand-force, x_h/θ_h and ZMP plots.
+    /// Sampled at 50 Hz (under 2 MB for a 40 s mission). Needs the simulator (--object, or a
+    /// robot tree in the empty world). An existing FILE is not overwritten unless --force
+    /// (checked before the run).
+    #[arg(long, value_name = "FILE.html")]
+    pub replay: Option<PathBuf>,
     /// Print the summary as one JSON object.
     #[arg(long)]
     pub json: bool,
@@ -275,6 +287,16 @@ pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
             ));
         }
     }
+    if let Some(p) = &args.replay {
+        if !hook.has_simulator() {
+            return bad_input(
+                "--replay needs the simulator: --object NAME, or a tree with robot leaves",
+            );
+        }
+        if let Err(e) = crate::replay::check_target(p, args.force) {
+            return bad_input(e);
+        }
+    }
     let object = match args.object.as_deref().map(|o| hook.resolve_object(o)) {
         None => None,
         Some(Ok(o)) => Some(o),
@@ -333,11 +355,23 @@ pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
             ));
         }
     }
+    // After every initial value is set: the replay's blackboard starts from them.
+    let mut capture = args
+        .replay
+        .as_ref()
+        .map(|_| crate::replay::Capture::start(&tree));
+    if let Some(Err(e)) = capture.as_ref().map(|_| world.start_replay()) {
+        return bad_input(format!("cannot record the replay: {e}"));
+    }
     let outcome = run(
         &mut tree,
         world.as_mut(),
         &opts,
-        trace_out.as_mut().map(|w| w as &mut dyn Write),
+        crate::replay::Tee::new(
+            trace_out.as_mut().map(|w| w as &mut dyn Write),
+            capture.as_mut().map(|c| &mut c.trace),
+        )
+        .writer(),
     );
     if let Some(Err(e)) = trace_out.as_mut().map(Write::flush) {
         eprintln!("bt-run: cannot write the trace: {e}");
@@ -350,6 +384,37 @@ pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
         eprintln!("bt-run: {e}");
     }
     let plot_failed = matches!(plots, Some(Err(_)));
+    let mut replay_written = None;
+    let replay_failed = match (&args.replay, &capture) {
+        (Some(path), Some(c)) => {
+            let meta = crate::replay::Meta {
+                tree: tree_path.display().to_string(),
+                object: args.object.clone(),
+                seed: args.seed,
+                noise: args.noise,
+            };
+            let world_json = world.replay_json();
+            match c.write(
+                path,
+                args.force,
+                &tree,
+                world_json,
+                &meta,
+                outcome.as_ref().ok(),
+            ) {
+                Ok(bytes) => {
+                    replay_written =
+                        Some(format!("{} ({} kB)", path.display(), bytes.div_ceil(1000)));
+                    false
+                }
+                Err(e) => {
+                    eprintln!("bt-run: {e}");
+                    true
+                }
+            }
+        }
+        _ => false,
+    };
     let plots = plots.and_then(Result::ok);
     let outcome = match outcome {
         Ok(o) => o,
@@ -358,7 +423,10 @@ pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
             for p in plots.iter().flatten() {
                 eprintln!("bt-run: figure {}", p.display());
             }
-            return ExitCode::from(if plot_failed { 2 } else { 1 });
+            if let Some(r) = &replay_written {
+                eprintln!("bt-run: replay {r}");
+            }
+            return ExitCode::from(if plot_failed || replay_failed { 2 } else { 1 });
         }
     };
     let wall_s = wall.elapsed().as_secs_f64();
@@ -395,9 +463,12 @@ pub fn run_args<H: WorldHook>(hook: H, args: &Args) -> ExitCode {
         if let Some(t) = &args.trace {
             items.push(("trace", t.display().to_string()));
         }
+        if let Some(r) = replay_written {
+            items.push(("replay", r));
+        }
         println!("{}", render_text(&items, &outcome.to_line()));
     }
-    if plot_failed {
+    if plot_failed || replay_failed {
         ExitCode::from(2)
     } else if outcome.status == Status::Success {
         ExitCode::SUCCESS

@@ -11,6 +11,7 @@
 //! - [`data`]: where `bt-run` finds its data (the data root, strategies, the object catalog).
 //! - [`precision`]: the JSON summary's rounding, by unit.
 //! - [`sweep`]: the `sweep` tool, decisions on random objects judged by statics.
+//! - [`replay`]: `bt-run --replay`, the self-contained HTML replay of a run.
 
 #![warn(missing_docs)]
 
@@ -18,6 +19,7 @@ pub mod cli;
 pub mod data;
 pub mod plot;
 pub mod precision;
+pub mod replay;
 pub mod runner;
 pub mod sim_robot;
 pub mod sim_world;
