@@ -5,7 +5,7 @@
 //! clicking a node jumps to its next status change. Screenshots go to
 //! `target/replay-artifacts/`.
 //!
-//! Needs Chromium (`apt-get install -y chromium`; `.ci/run` installs it); without it the test
+//! Needs Chromium (`apt-get install -y chromium`; `scripts/test.sh` installs it); without it the test
 //! fails and says so.
 
 mod cdp;
@@ -64,7 +64,7 @@ fn the_replay_page_works_in_headless_chromium() {
     let Some(chromium) = cdp::find_chromium() else {
         panic!(
             "Chromium is needed for this test and was not found on PATH (nor in $HAUL_CHROMIUM). \
-             Install it with `apt-get install -y chromium` (Debian; .ci/run does this)."
+             Install it with `apt-get install -y chromium` (Debian; scripts/test.sh does this)."
         );
     };
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
