@@ -211,10 +211,9 @@ impl WholeBodyIk {
         })
     }
 
-    /// Holds the waist `height_m` above the lower sole (level 2, at the posture
-    /// weight per metre), or stops (`None`). The height is otherwise free in the null space of
-    /// the other tasks: walking with both hands held ahead, it sank 0.18-0.2 m over a metre
-    /// (measured on the garbage box and the drawer), bending the knees into the IK's range.
+    /// Holds the waist `height_m` above the lower sole (level 2, posture weight per metre), or
+    /// stops (`None`): used while walking, so that the height, free in the null space of the
+    /// other tasks, cannot drift over many steps.
     pub fn set_waist_height(&mut self, height_m: Option<f64>) {
         self.waist_height_m = height_m.filter(|h| h.is_finite());
         let rows = L2_ROWS + usize::from(self.waist_height_m.is_some());

@@ -66,7 +66,7 @@ impl Controller {
         self.carry_from = carry_hands.then(|| middle_frame(&run.feet));
         self.walk = Some(plan);
         if let Some(run) = self.running.as_mut() {
-            // The waist keeps its height over the walk (see `WholeBodyIk::set_waist_height`).
+            // The waist keeps its height over the walk (`WholeBodyIk::set_waist_height`).
             let h = run.ik.waist_height_m();
             run.ik.set_waist_height(Some(h));
         }
