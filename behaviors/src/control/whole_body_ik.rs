@@ -49,10 +49,9 @@ use crate::model::{FrameId, KinematicState, RobotModel};
 
 /// Rows of level 1: two feet (6 each) and the CoM (x, y).
 const L1_ROWS: usize = 14;
-/// Rows of level 2: two hands (6 each), the chest tilt (2), the waist's and the chest's yaw
-/// from the feet's (1 each), and the waist's tilt (2); one more, the waist's height, while
-/// [`WholeBodyIk::set_waist_height`] holds one (the buffers are resized then, so that without
-/// it the solve is the 18-row one, bit for bit).
+/// Rows of level 2: hands (6 each), chest tilt (2), waist and chest yaw (1 each), waist tilt
+/// (2); plus the waist height while [`WholeBodyIk::hold_waist_height`] holds one (buffers resized
+/// then, so that without it the solve is the 18-row one, bit for bit).
 const L2_ROWS: usize = 18;
 
 /// A 6-D target for one hand's grasp frame.
@@ -211,11 +210,13 @@ impl WholeBodyIk {
         })
     }
 
-    /// Holds the waist `height_m` above the lower sole (level 2, posture weight per metre), or
-    /// stops (`None`): used while walking, so that the height, free in the null space of the
-    /// other tasks, cannot drift over many steps.
-    pub fn set_waist_height(&mut self, height_m: Option<f64>) {
-        self.waist_height_m = height_m.filter(|h| h.is_finite());
+    /// With `hold`, holds the waist at its present height above the lower sole (level 2,
+    /// posture weight per metre), else stops; used while walking, so that the height cannot
+    /// drift in the null space of the other tasks.
+    pub fn hold_waist_height(&mut self, hold: bool) {
+        let z = |id| self.state.frame_position(id).unwrap_or_default().z;
+        let height = z(self.model_root) - z(self.feet[0]).min(z(self.feet[1]));
+        self.waist_height_m = hold.then_some(height).filter(|h| h.is_finite());
         let rows = L2_ROWS + usize::from(self.waist_height_m.is_some());
         if self.e2.len() != rows {
             let nv = self.dx.len();
@@ -227,17 +228,6 @@ impl WholeBodyIk {
             self.g2 = DMatrix::zeros(rows, rows);
             self.b = DMatrix::zeros(rows, nv);
         }
-    }
-
-    /// The waist's height above the lower sole in the current solution, m.
-    pub fn waist_height_m(&self) -> f64 {
-        let root = self
-            .state
-            .frame_position(self.model_root)
-            .unwrap_or_default();
-        let l = self.state.frame_position(self.feet[0]).unwrap_or_default();
-        let r = self.state.frame_position(self.feet[1]).unwrap_or_default();
-        root.z - l.z.min(r.z)
     }
 
     /// Sets the current solution (e.g. from the base estimator and the encoders).

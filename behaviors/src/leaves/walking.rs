@@ -147,6 +147,15 @@ impl WalkTo {
     }
 }
 
+/// Running while the controller walks, then success (the plan's final hold is over).
+fn until_walked(ctx: &mut TickCtx<'_, MissionContext>) -> Status {
+    if ctx.user().controller.walking() {
+        Status::Running
+    } else {
+        Status::Success
+    }
+}
+
 /// A flat pose at (x, y) facing `yaw_rad`.
 fn flat_pose(x: f64, y: f64, yaw_rad: f64) -> Isometry3<f64> {
     Isometry3::from_parts(
@@ -173,11 +182,7 @@ impl Leaf<MissionContext> for WalkTo {
     }
 
     fn on_running(&mut self, ctx: &mut TickCtx<'_, MissionContext>) -> Status {
-        if ctx.user().controller.walking() {
-            Status::Running
-        } else {
-            Status::Success
-        }
+        until_walked(ctx)
     }
 
     fn on_halted(&mut self, _ctx: &mut TickCtx<'_, MissionContext>) {}
@@ -295,11 +300,7 @@ impl Leaf<MissionContext> for Step {
     }
 
     fn on_running(&mut self, ctx: &mut TickCtx<'_, MissionContext>) -> Status {
-        if ctx.user().controller.walking() {
-            Status::Running
-        } else {
-            Status::Success
-        }
+        until_walked(ctx)
     }
 
     fn on_halted(&mut self, _ctx: &mut TickCtx<'_, MissionContext>) {}

@@ -66,9 +66,8 @@ impl Controller {
         self.carry_from = carry_hands.then(|| middle_frame(&run.feet));
         self.walk = Some(plan);
         if let Some(run) = self.running.as_mut() {
-            // The waist keeps its height over the walk (`WholeBodyIk::set_waist_height`).
-            let h = run.ik.waist_height_m();
-            run.ik.set_waist_height(Some(h));
+            // The waist keeps its height over the walk (`WholeBodyIk::hold_waist_height`).
+            run.ik.hold_waist_height(true);
         }
         self.state.walking = true;
         Ok(())
@@ -174,7 +173,7 @@ impl Controller {
         }
         self.walk = None;
         self.carry_from = None;
-        run.ik.set_waist_height(None);
+        run.ik.hold_waist_height(false);
         self.state.walking = false;
         self.state.steps = self.steps_before_walk;
     }
