@@ -35,9 +35,11 @@ use nalgebra::{Isometry3, Vector3};
 use crate::control::gait::footstep_planner::middle_frame;
 use crate::control::motion_error::MotionEvent;
 use crate::leaves::context::MissionContext;
+use crate::leaves::cycle_hold::{StrategyHold, apply_stance_walk_hold};
 use crate::leaves::fail;
 use crate::leaves::strategy_cycle::{
-    CyclePlan, CycleRefused, CycleWalking, begin_cycle, believed_after_cycle, wrap_angle,
+    CyclePlan, CycleRefused, CycleWalking, Part, begin_cycle, believed_after_cycle,
+    stance_walk_due, wrap_angle,
 };
 use crate::robot_io::Side;
 use crate::strategy::{HandConvention, MotionPlan, hand_poses};
@@ -94,6 +96,13 @@ struct Run {
     cycles: usize,
     /// The goal and the starting stance, for walk steps and `until_goal`.
     walking: CycleWalking,
+    /// The part of the cycle running now.
+    part: Part,
+    /// The strategy's hold, restored after a stance walk.
+    hold: StrategyHold,
+    /// With a goal and `until_goal`: the object's believed distance from it when the running
+    /// cycle began, m.
+    goal_d_before: Option<f64>,
 }
 
 /// Whether a reported separation of `side` is one: the detector's force test means something
@@ -219,16 +228,28 @@ impl ExecuteStrategy {
             nalgebra::Translation3::from(pose0.translation.vector),
             crate::strategy::trajectory::heading_rotation(&pose0),
         );
+        // The stance in the frame the object is believed in, the base estimate's (see
+        // `strategy_cycle::stance_goal`).
+        let feet = m.controller.estimated_feet().unwrap_or(stance);
         let walking = CycleWalking {
             goal,
-            stance_in_object: flat0.inverse() * middle_frame(&stance),
+            stance_in_object: flat0.inverse() * middle_frame(&feet),
             heading0_rad,
         };
         let CyclePlan {
             plan,
             corr,
             first_step_end_s,
-        } = begin_cycle(m, &strat.motion, &pair, &conv, t0, true, &walking)?;
+        } = begin_cycle(
+            m,
+            &strat.motion,
+            &pair,
+            &conv,
+            t0,
+            true,
+            &walking,
+            Part::Motion,
+        )?;
         // Operational direction of eq. (29): against the hands' motion over the strategy's
         // first step, the motion that loads the object first (raise: the weight; translate:
         // friction; rotate about an edge: the tipping moment, whose force at the hands is along
@@ -269,13 +290,13 @@ impl ExecuteStrategy {
             .hands
             .grip_compensation
             .then_some(m.config.grip_rot_stiffness_nm_rad);
+        let hold = StrategyHold {
+            gains,
+            estimator: estimator.then_some(dir),
+            grip_compensation: grip_k,
+        };
         let c = &mut m.controller;
-        for s in Side::BOTH {
-            c.set_impedance_gains(s, gains).map_err(|e| e.to_string())?;
-            c.set_estimator(s, estimator.then_some(dir))
-                .map_err(|e| e.to_string())?;
-            c.set_grip_compensation(s, grip_k);
-        }
+        hold.apply(c).map_err(|e| e.to_string())?;
         let events_seen = c.state().events.len();
         let cycles = match (strat.motion.until_goal, walking.goal) {
             (Some(_), Some(_)) => strat.motion.goal_max_cycles,
@@ -306,7 +327,13 @@ impl ExecuteStrategy {
             cycle: first_cycle,
             cycles,
             walking,
+            part: Part::Motion,
+            hold,
+            goal_d_before: None,
         });
+        if let Some(run) = &mut self.run {
+            run.goal_d_before = goal_left(run, &pose0).map(|g| g.0);
+        }
         Ok(())
     }
 
@@ -433,143 +460,221 @@ impl ExecuteStrategy {
         if now >= run.end_s
             && c.hand_settled(Side::Left)
             && c.hand_settled(Side::Right)
+            && c.force_settled(Side::Left)
+            && c.force_settled(Side::Right)
             && !c.walking()
         {
-            let pose = believed_after_cycle(ctx.user(), &run.plan, &run.corr, &run.pair);
-            ctx.user().set_object_pose(pose);
-            // `until_goal`: arrived, or out of cycles short of the goal.
-            let goal_left = match (run.motion.until_goal, run.walking.goal) {
-                (Some(tol), Some(g)) => {
-                    let d = (g - pose.translation.vector).xy().norm();
-                    Some((d, d <= tol))
-                }
-                _ => None,
+            return self.part_done(ctx, now);
+        }
+        Status::Running
+    }
+
+    /// A part of a cycle is over: believe the object where the hands hold it, then go on with
+    /// the cycle's motion after a stance walk, or start the next cycle, or end.
+    fn part_done(&mut self, ctx: &mut TickCtx<'_, MissionContext>, now: f64) -> Status {
+        let Some(run) = &mut self.run else {
+            return fail(ctx, "execute_strategy", "not started");
+        };
+        let pose = believed_after_cycle(ctx.user(), &run.plan, &run.corr, &run.pair);
+        ctx.user().set_object_pose(pose);
+        if run.part == Part::StanceWalk {
+            let moved = pose.translation.vector - run.plan.end_pose().translation.vector;
+            ctx.user().record.note(
+                now,
+                format!(
+                    "execute_strategy: {}: cycle {} walked to its stance; object believed {:+.3} m, {:+.3} m from before the walk; its motion planned from there",
+                    run.name, run.cycle, moved.x, moved.y
+                ),
+            );
+            return self.begin_part(ctx, now, Part::Motion);
+        }
+        // `until_goal`: arrived, or out of cycles short of the goal. Within the tolerance the
+        // cycles go on while one more is expected to end nearer the goal: while the distance
+        // left is more than half of what the last cycle covered (a pivot cycle moves the object
+        // 0.02-0.03 m, so stopping at the first cycle within 0.08 m left the object up to
+        // 0.08 m short, measured 0.071 m on the cupboard).
+        let goal_left = goal_left(run, &pose).map(|(d, within)| {
+            let advance = run.goal_d_before.map_or(0.0, |d0| d0 - d);
+            let last = run.cycle >= run.cycles;
+            (d, within && (last || advance <= 0.0 || d <= 0.5 * advance))
+        });
+        run.goal_d_before = goal_left.map(|g| g.0);
+        if let Some((d, false)) = goal_left
+            && run.cycle >= run.cycles
+        {
+            let text = format!(
+                "{}: {} cycles done, the object is believed {d:.3} m from the goal",
+                run.name, run.cycles
+            );
+            return self.end(ctx, "goal_not_reached", Some(text));
+        }
+        let arrived = matches!(goal_left, Some((_, true)));
+        if arrived {
+            ctx.user().record.note(
+                now,
+                format!(
+                    "execute_strategy: {}: the object is believed within {:.3} m of the goal after cycle {}",
+                    run.name,
+                    goal_left.map_or(0.0, |g| g.0),
+                    run.cycle
+                ),
+            );
+        }
+        if run.cycle < run.cycles && !arrived {
+            let off = pose.translation.vector - run.plan.end_pose().translation.vector;
+            let dyaw = (pose.rotation * run.plan.end_pose().rotation.inverse())
+                .euler_angles()
+                .2;
+            let part = match stance_walk_due(ctx.user(), &run.motion, &run.walking) {
+                Ok(true) => Part::StanceWalk,
+                Ok(false) => Part::Motion,
+                Err(e) => return self.end(ctx, "refused", Some(e.message)),
             };
-            if let Some((d, false)) = goal_left
-                && run.cycle >= run.cycles
-            {
-                let name = run.name.clone();
-                let cycles = run.cycles;
-                Self::stop(ctx);
-                self.run = None;
-                let _ = ctx.write(&self.failure_out, Rc::from("goal_not_reached"));
-                return fail(
-                    ctx,
-                    "execute_strategy",
-                    format!(
-                        "{name}: {cycles} cycles done, the object is believed {d:.3} m from the goal"
-                    ),
-                );
-            }
-            let arrived = matches!(goal_left, Some((_, true)));
-            if arrived {
-                let m = ctx.user();
-                m.record.note(
-                    now,
-                    format!(
-                        "execute_strategy: {}: the object is believed within {:.3} m of the goal after cycle {}",
-                        run.name,
-                        goal_left.map_or(0.0, |g| g.0),
-                        run.cycle
-                    ),
-                );
-            }
-            if run.cycle < run.cycles && !arrived {
-                let m = ctx.user();
-                let t0 = now + START_DELAY_S;
-                match begin_cycle(
+            ctx.user().record.note(
+                now,
+                format!(
+                    "execute_strategy: {}: cycle {} of {} done, object believed {:+.3} m, {:+.3} m, {:+.3} rad off its plan (heading {:+.3} rad from the start); cycle {} planned from there{}",
+                    run.name,
+                    run.cycle,
+                    run.cycles,
+                    off.x,
+                    off.y,
+                    dyaw,
+                    wrap_angle(pose.rotation.euler_angles().2 - run.heading0_rad),
+                    run.cycle + 1,
+                    if part == Part::StanceWalk {
+                        ", after a walk to its stance"
+                    } else {
+                        ""
+                    }
+                ),
+            );
+            return self.begin_part(ctx, now, part);
+        }
+        if run.cycle == run.cycles {
+            let off = pose.translation.vector - run.plan.end_pose().translation.vector;
+            ctx.user().record.note(
+                now,
+                format!(
+                    "execute_strategy: {}: cycle {} of {} done, the strategy is complete; object believed {:+.3} m, {:+.3} m off its plan",
+                    run.name, run.cycle, run.cycles, off.x, off.y
+                ),
+            );
+        }
+        self.end(ctx, "none", None)
+    }
+
+    /// Starts `part`: the part after a stance walk is the same cycle's motion, any other part
+    /// starts the next cycle. A stance walk, and the motion after it, hold the hands afresh
+    /// ([`crate::leaves::cycle_hold`]).
+    fn begin_part(
+        &mut self,
+        ctx: &mut TickCtx<'_, MissionContext>,
+        now: f64,
+        part: Part,
+    ) -> Status {
+        let Some(run) = &mut self.run else {
+            return fail(ctx, "execute_strategy", "not started");
+        };
+        let m = ctx.user();
+        let t0 = now + START_DELAY_S;
+        let after_walk = run.part == Part::StanceWalk;
+        let restart = part == Part::StanceWalk || after_walk;
+        let held = if part == Part::StanceWalk {
+            apply_stance_walk_hold(&mut m.controller)
+        } else if after_walk {
+            run.hold.apply(&mut m.controller)
+        } else {
+            Ok(())
+        };
+        let started = held
+            .map_err(|e| CycleRefused::from(e.to_string()))
+            .and_then(|()| {
+                begin_cycle(
                     m,
                     &run.motion,
                     &run.pair,
                     &run.conv,
                     t0,
-                    false,
+                    restart,
                     &run.walking,
-                ) {
-                    Ok(CyclePlan { plan, corr, .. }) => {
-                        let off = pose.translation.vector - run.plan.end_pose().translation.vector;
-                        let dyaw = (pose.rotation * run.plan.end_pose().rotation.inverse())
-                            .euler_angles()
-                            .2;
-                        m.record.note(
-                            now,
-                            format!(
-                                "execute_strategy: {}: cycle {} of {} done, object believed {:+.3} m, {:+.3} m, {:+.3} rad off its plan (heading {:+.3} rad from the start); cycle {} planned from there",
-                                run.name,
-                                run.cycle,
-                                run.cycles,
-                                off.x,
-                                off.y,
-                                dyaw,
-                                wrap_angle(pose.rotation.euler_angles().2 - run.heading0_rad),
-                                run.cycle + 1
-                            ),
-                        );
-                        let done = run.cycle as i64;
-                        run.end_s = plan.end_time_s();
-                        run.plan = plan;
-                        run.corr = corr;
-                        run.cycle += 1;
-
-                        run.events_seen = m.controller.state().events.len();
-                        let _ = ctx.write(&self.cycles_done_out, done);
-                        return Status::Running;
-                    }
-                    Err(e) if e.out_of_reach && run.motion.until_out_of_reach => {
-                        m.record.note(
-                            now,
-                            format!(
-                                "execute_strategy: {}: cycle {} of {} is out of the arms' reach; the strategy ends after {} cycle(s) (a robot that steps would step here)",
-                                run.name,
-                                run.cycle + 1,
-                                run.cycles,
-                                run.cycle
-                            ),
-                        );
-                        // With a goal, ending short of it is not success.
-                        if let Some((d, false)) = goal_left {
-                            let name = run.name.clone();
-                            Self::stop(ctx);
-                            self.run = None;
-                            let _ = ctx.write(&self.failure_out, Rc::from("goal_not_reached"));
-                            return fail(
-                                ctx,
-                                "execute_strategy",
-                                format!("{name}: out of reach {d:.3} m short of the goal"),
-                            );
-                        }
-                    }
-                    Err(e) => {
-                        let name = run.name.clone();
-                        Self::stop(ctx);
-                        self.run = None;
-                        let kind = if e.out_of_reach {
-                            "out_of_reach"
-                        } else {
-                            "refused"
-                        };
-                        let _ = ctx.write(&self.failure_out, Rc::from(kind));
-                        return fail(ctx, "execute_strategy", format!("{name}: {}", e.message));
-                    }
+                    part,
+                )
+            });
+        match started {
+            Ok(CyclePlan { plan, corr, .. }) => {
+                run.end_s = plan.end_time_s();
+                run.plan = plan;
+                run.corr = corr;
+                run.events_seen = m.controller.state().events.len();
+                if !after_walk {
+                    let done = run.cycle as i64;
+                    run.cycle += 1;
+                    let _ = ctx.write(&self.cycles_done_out, done);
                 }
+                run.part = part;
+                Status::Running
             }
-            if run.cycle == run.cycles {
-                let off = pose.translation.vector - run.plan.end_pose().translation.vector;
-                ctx.user().record.note(
+            Err(e) if e.out_of_reach && run.motion.until_out_of_reach => {
+                let cycle = if after_walk { run.cycle } else { run.cycle + 1 };
+                let done = cycle - 1;
+                m.record.note(
                     now,
                     format!(
-                        "execute_strategy: {}: cycle {} of {} done, the strategy is complete; object believed {:+.3} m, {:+.3} m off its plan",
-                        run.name, run.cycle, run.cycles, off.x, off.y
+                        "execute_strategy: {}: cycle {cycle} of {} is out of the arms' reach; the strategy ends after {done} cycle(s) (a robot that steps would step here)",
+                        run.name, run.cycles
                     ),
                 );
+                // With a goal, ending short of it is not success.
+                let pose = *m.object.pose();
+                if let Some((d, false)) = goal_left(run, &pose) {
+                    let text = format!("{}: out of reach {d:.3} m short of the goal", run.name);
+                    return self.end(ctx, "goal_not_reached", Some(text));
+                }
+                self.end(ctx, "none", None)
             }
-            Self::stop(ctx);
-            self.run = None;
-            let _ = ctx.write(&self.failure_out, Rc::from("none"));
-            let _ = ctx.write(&self.cycles_done_out, 0);
-            return Status::Success;
+            Err(e) => {
+                let kind = if e.out_of_reach {
+                    "out_of_reach"
+                } else {
+                    "refused"
+                };
+                let text = format!("{}: {}", run.name, e.message);
+                self.end(ctx, kind, Some(text))
+            }
         }
-        Status::Running
+    }
+
+    /// Ends the strategy: `failure` is written (`none`: success; then `cycles_done` is 0 again)
+    /// and a failure's `text` noted.
+    fn end(
+        &mut self,
+        ctx: &mut TickCtx<'_, MissionContext>,
+        failure: &str,
+        text: Option<String>,
+    ) -> Status {
+        Self::stop(ctx);
+        self.run = None;
+        let _ = ctx.write(&self.failure_out, Rc::from(failure));
+        match text {
+            Some(t) => fail(ctx, "execute_strategy", t),
+            None => {
+                let _ = ctx.write(&self.cycles_done_out, 0);
+                Status::Success
+            }
+        }
+    }
+}
+
+/// With a goal and `until_goal`: the object's horizontal distance from the goal at `pose`, m,
+/// and whether that is within the tolerance.
+fn goal_left(run: &Run, pose: &Isometry3<f64>) -> Option<(f64, bool)> {
+    match (run.motion.until_goal, run.walking.goal) {
+        (Some(tol), Some(g)) => {
+            let d = (g - pose.translation.vector).xy().norm();
+            Some((d, d <= tol))
+        }
+        _ => None,
     }
 }
 

@@ -8,7 +8,8 @@
 //!   strategies' YAML.
 //! * [`choice`]: `strategy_for_verdict`, `select_grasp_point`, `mission_failure`,
 //!   `strings_equal`.
-//! * [`execute_strategy`]: eq. (1) motion -> hand poses -> controller, estimator on.
+//! * [`execute_strategy`]: eq. (1) motion -> hand poses -> controller, estimator on;
+//!   [`strategy_cycle`] plans each cycle, [`cycle_hold`] says how the hands hold over it.
 //! * [`walking`]: `walk_to` and `step` (issue 13).
 //!
 //! [`crate::registry::register_robot_leaves`] registers them all. Every leaf only sends requests
@@ -17,6 +18,7 @@
 
 pub mod choice;
 pub mod context;
+pub mod cycle_hold;
 pub mod execute_strategy;
 pub mod force_mean;
 pub mod geometry;

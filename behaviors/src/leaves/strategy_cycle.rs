@@ -19,7 +19,17 @@ use crate::strategy::{
 pub(crate) struct CyclePlan {
     /// The cycle's object motion.
     pub plan: MotionPlan,
-    /// Fixed offsets of the hands' references from the calculator's hand poses.
+    /// Fixed offsets of the hands from the calculator's hand poses at the part's start, for
+    /// believing where the object is from the hands at its end ([`believed_after_cycle`]).
+    /// With a goal they are the *measured* hands' offsets, so that the belief moves exactly as
+    /// the measured hands did over the part. Without one they are the references' offsets,
+    /// as before walking existed (standing, the plan's frame is the estimate's).
+    ///
+    /// Why measured: the references live in the frame of the feet the plan put down, the
+    /// measured hands in the frame of the feet the base estimate anchored where they landed.
+    /// After walking the two differ (see `stance_goal`), and a belief made of a measured pose
+    /// and a reference's offset moved by that difference at every part, though the object
+    /// stood still (measured on the cupboard: 7-20 mm per stance walk, adding up).
     pub corr: [Isometry3<f64>; 2],
     /// End time of the cycle's first step that moves the object or holds it (walk steps
     /// skipped), s: the motion that loads the object first.
@@ -43,21 +53,35 @@ impl From<String> for CycleRefused {
     }
 }
 
-/// Plans one cycle of `motion` from the object's believed pose, starting at `t0`, and hands it
-/// to the controller: the hands' sampled trajectories and the motion-error watch.
-pub(crate) fn begin_cycle(
-    m: &mut MissionContext,
+/// Which part of a cycle to plan. A `walk: {to: stance}` step runs as a part of its own, before
+/// the rest of its cycle: the object rests on its base while the robot steps, so the hands hold
+/// it softly at zero target force (`execute_strategy`), and the cycle's motion is then planned
+/// from where the hands say the object rests after the walk, not from where it was before.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Part {
+    /// The cycle's walk to the stance alone.
+    StanceWalk,
+    /// The cycle's other steps: the object's motion and any carried walk.
+    Motion,
+}
+
+fn is_stance_walk(s: &Step) -> bool {
+    matches!(s, Step::Walk(w) if !w.carries())
+}
+
+/// The steps of one part of a cycle of `motion` planned from `pose0`: walk targets resolved
+/// against the goal, translations shortened under `until_goal`, and (the motion part) the last
+/// turn corrected by `keep_heading`.
+pub(crate) fn part_steps(
     motion: &MotionSpec,
-    pair: &GraspPair,
-    conv: &HandConvention,
-    t0: f64,
-    first: bool,
+    pose0: &Isometry3<f64>,
     walking: &CycleWalking,
-) -> Result<CyclePlan, CycleRefused> {
-    let pose0 = *m.object.pose();
+    part: Part,
+) -> Result<Vec<Step>, CycleRefused> {
     let mut steps = motion.steps.clone();
-    resolve_goal(&mut steps, motion, &pose0, walking.goal)?;
-    if motion.keep_heading {
+    resolve_goal(&mut steps, motion, pose0, walking.goal)?;
+    steps.retain(|s| is_stance_walk(s) == (part == Part::StanceWalk));
+    if part == Part::Motion && motion.keep_heading {
         // The heading lost since the strategy started, taken back by the cycle's last turn
         // about the vertical, at most half of it (its reach was planned for that turn).
         let lost = wrap_angle(pose0.rotation.euler_angles().2 - walking.heading0_rad);
@@ -69,6 +93,95 @@ pub(crate) fn begin_cycle(
             let cap = 0.5 * r.angle_rad.abs();
             r.angle_rad -= lost.clamp(-cap, cap);
         }
+    }
+    Ok(steps)
+}
+
+/// Whether the next cycle of `motion` starts with a walk to the stance that has footsteps to
+/// take: the strategy has one, a goal is set (without a goal walks are left out), and the feet
+/// do not already stand at the stance relative to the object's believed pose.
+pub(crate) fn stance_walk_due(
+    m: &MissionContext,
+    motion: &MotionSpec,
+    walking: &CycleWalking,
+) -> Result<bool, CycleRefused> {
+    if walking.goal.is_none() || !motion.steps.iter().any(is_stance_walk) {
+        return Ok(false);
+    }
+    let c = &m.controller;
+    let feet = c
+        .stance()
+        .ok_or("the controller has not started".to_string())?;
+    let goal = stance_goal(m, m.object.pose(), walking)?;
+    let steps = plan_footsteps(
+        &feet,
+        goal.translation.x,
+        goal.translation.y,
+        yaw_of(&goal),
+        &c.config().gait,
+    )
+    .map_err(|e| CycleRefused::from(format!("walk: {e}")))?;
+    Ok(!steps.is_empty())
+}
+
+/// Where the feet's middle frame must stand, in the frame the footsteps are planned in, to be
+/// at the strategy's starting stance relative to the object at `object` (believed from the
+/// hands, so in the frame of the base estimate).
+///
+/// The footstep planner starts from the feet the plan put down ([`Controller::stance`]); the
+/// object is seen through the measured hands, whose frame puts the feet where they really
+/// landed ([`Controller::estimated_feet`]). The two differ by every step's landing error,
+/// which adds up over walks (measured on the cupboard: 52 mm and 0.05 rad after ten stance
+/// walks), so the goal is mapped from the estimate's frame into the plan's by the transform
+/// between the two middle frames; without it each walk ended that much short of the stance
+/// and the eleventh cycle was out of the arms' reach.
+///
+/// [`Controller::stance`]: crate::control::controller::Controller::stance
+/// [`Controller::estimated_feet`]: crate::control::controller::Controller::estimated_feet
+fn stance_goal(
+    m: &MissionContext,
+    object: &Isometry3<f64>,
+    walking: &CycleWalking,
+) -> Result<Isometry3<f64>, CycleRefused> {
+    let c = &m.controller;
+    let planned = c
+        .stance()
+        .ok_or("the controller has not started".to_string())?;
+    let estimated = c.estimated_feet().unwrap_or(planned);
+    let plan_from_estimate = middle_frame(&planned) * middle_frame(&estimated).inverse();
+    let flat = Isometry3::from_parts(
+        nalgebra::Translation3::from(object.translation.vector),
+        crate::strategy::trajectory::heading_rotation(object),
+    );
+    Ok(plan_from_estimate * flat * walking.stance_in_object)
+}
+
+/// Plans one part of a cycle of `motion` from the object's believed pose, starting at `t0`, and
+/// hands it to the controller: the hands' sampled trajectories, the motion-error watch and any
+/// walk. `first`: the hands' impedance was restarted (from a zero offset) for this part.
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn begin_cycle(
+    m: &mut MissionContext,
+    motion: &MotionSpec,
+    pair: &GraspPair,
+    conv: &HandConvention,
+    t0: f64,
+    first: bool,
+    walking: &CycleWalking,
+    part: Part,
+) -> Result<CyclePlan, CycleRefused> {
+    let pose0 = *m.object.pose();
+    let mut steps = part_steps(motion, &pose0, walking, part)?;
+    if part == Part::StanceWalk {
+        // Standing still while the target force ramps to zero (`cycle_hold`): eq. (28) moves
+        // the CoM back over the feet before the first step, not during it.
+        let c = m.controller.config();
+        let wait = c.force_ramp_lead_s + crate::leaves::cycle_hold::STANCE_WALK_FORCE_RAMP_S;
+        let duration_s = crate::strategy::primitive::Seconds::try_from(wait)?;
+        steps.insert(
+            0,
+            Step::Hold(crate::strategy::primitive::Hold { duration_s }),
+        );
     }
     let mut one = MotionSpec {
         cycles: 1,
@@ -126,6 +239,10 @@ pub(crate) fn begin_cycle(
         }
     });
     let corr: [Isometry3<f64>; 2] = std::array::from_fn(|i| nominal0[i].inverse() * cmd0[i]);
+    let held_corr: [Isometry3<f64>; 2] = match walking.goal {
+        Some(_) => std::array::from_fn(|i| nominal0[i].inverse() * c.state().hand_pose[i]),
+        None => corr,
+    };
     let times = sample_times(t0, &one.steps, 1);
     let walk = walk_window(t0, &one.steps);
     // A carried walk's displacement is the controller's to apply (it moves the hands'
@@ -177,7 +294,7 @@ pub(crate) fn begin_cycle(
     }
     Ok(CyclePlan {
         plan,
-        corr,
+        corr: held_corr,
         first_step_end_s,
     })
 }
@@ -290,12 +407,7 @@ fn walk_footsteps(
         let moved = plan.sample(end).pose * plan.sample(start).pose.inverse();
         moved * mid
     } else {
-        let object = plan.sample(start).pose;
-        let flat = Isometry3::from_parts(
-            nalgebra::Translation3::from(object.translation.vector),
-            crate::strategy::trajectory::heading_rotation(&object),
-        );
-        flat * walking.stance_in_object
+        stance_goal(m, &plan.sample(start).pose, walking)?
     };
     let gait = c.config().gait;
     plan_footsteps(

@@ -117,6 +117,16 @@ impl Controller {
         self.running.as_ref().map(|r| r.feet)
     }
 
+    /// Where the base estimate puts the feet, `[left, right]` (world): each sole's anchor, set
+    /// where the leg kinematics put it when it came to carry load, made flat. It differs from
+    /// [`Controller::stance`], the feet the plan put down, by where the steps really landed
+    /// (measured on the cupboard's stance walks: 3-8 mm short of the plan per walk, adding
+    /// up). `None` before the first frame or while a foot is in the air.
+    pub fn estimated_feet(&self) -> Option<[Isometry3<f64>; 2]> {
+        let a = self.running.as_ref()?.base_estimator.anchors();
+        Some([a[0]?, a[1]?])
+    }
+
     /// Turns the walking stabilizer on or off.
     pub fn set_stabilizer(&mut self, on: bool) {
         self.config.stabilizer.on = on;
