@@ -231,7 +231,7 @@ impl ExecuteStrategy {
         // The stance in the frame the object is believed in, the base estimate's (see
         // `strategy_cycle::stance_goal`).
         let feet = m.controller.estimated_feet().unwrap_or(stance);
-        let walking = CycleWalking {
+        let mut walking = CycleWalking {
             goal,
             stance_in_object: flat0.inverse() * middle_frame(&feet),
             heading0_rad,
@@ -260,6 +260,9 @@ impl ExecuteStrategy {
             let hp = hand_poses(pose, &pair, &conv);
             0.5 * (hp[0].translation.vector + hp[1].translation.vector)
         };
+        if goal.is_some() {
+            walking.stance_in_object = closer_stance(&plan, &pose0, &mean_hands, &walking);
+        }
         let first = mean_hands(&plan.sample(first_end).pose) - mean_hands(&pose0);
         let net = mean_hands(&plan.end_pose()) - mean_hands(&pose0);
         let dir = if first.norm() > 1e-3 {
@@ -621,8 +624,15 @@ impl ExecuteStrategy {
                 m.record.note(
                     now,
                     format!(
-                        "execute_strategy: {}: cycle {cycle} of {} is out of the arms' reach; the strategy ends after {done} cycle(s) (a robot that steps would step here)",
-                        run.name, run.cycles
+                        "execute_strategy: {}: cycle {cycle} of {} is out of the arms' reach ({}); the strategy ends after {done} cycle(s){}",
+                        run.name,
+                        run.cycles,
+                        e.message,
+                        if run.walking.goal.is_none() {
+                            " (a robot that steps would step here)"
+                        } else {
+                            ""
+                        }
                     ),
                 );
                 // With a goal, ending short of it is not success.
@@ -664,6 +674,33 @@ impl ExecuteStrategy {
             }
         }
     }
+}
+
+/// The stance a walk to the stance goes to: the one the strategy started from, moved towards the
+/// object by the farthest the hands reach forward in the first cycle (along the object's
+/// heading, from where they start). The hands then reach, at a cycle's farthest, where they
+/// were when the strategy was proved, rather than that much beyond it. Measured on the PC
+/// case (grasped 0.68 m up, its tip swings the hands 0.68 m x 0.03 rad = 20 mm forward):
+/// walking back to the probing stance itself, a cycle after the 15th was refused as out of
+/// reach by 1.2 mm over the IK's 3 mm tolerance, the stance walks' lateral errors (under the
+/// footstep planner's 1 cm) eating the little margin there was.
+fn closer_stance(
+    plan: &crate::strategy::MotionPlan,
+    pose0: &Isometry3<f64>,
+    mean_hands: &dyn Fn(&Isometry3<f64>) -> Vector3<f64>,
+    walking: &CycleWalking,
+) -> Isometry3<f64> {
+    let heading = crate::strategy::trajectory::heading_rotation(pose0);
+    let start = mean_hands(pose0);
+    let (t0, t1) = (plan.start_time_s(), plan.end_time_s());
+    let n = ((t1 - t0) / 0.01).ceil().max(1.0) as usize;
+    let reach = (0..=n)
+        .map(|k| {
+            let t = t0 + (t1 - t0) * k as f64 / n as f64;
+            (heading.inverse() * (mean_hands(&plan.sample(t).pose) - start)).x
+        })
+        .fold(0.0_f64, f64::max);
+    nalgebra::Translation3::new(reach, 0.0, 0.0) * walking.stance_in_object
 }
 
 /// With a goal and `until_goal`: the object's horizontal distance from the goal at `pose`, m,
