@@ -23,6 +23,7 @@ use nalgebra::Vector3;
 use crate::control::controller::{ControlError, Controller};
 use crate::control::impedance::ImpedanceParams;
 use crate::robot_io::{Side, Wrench};
+use crate::strategy::HandsSpec;
 
 /// Duration of the ramp of the target force to zero at the start of a stance walk, s. It
 /// starts `force_ramp_lead_s` (1.0 s) after the request, and the walk waits for its end. The
@@ -46,6 +47,33 @@ pub struct StrategyHold {
 }
 
 impl StrategyHold {
+    /// The hold a strategy's `hands:` asks for: its stiffnesses on top of the controller's
+    /// `defaults` (each axis critically damped against its mass, ζ = 1: D = 2 √(K M)), the
+    /// estimator along `estimator` and the grip compensation at `grip_compensation`.
+    pub fn of(
+        hands: &HandsSpec,
+        defaults: ImpedanceParams,
+        estimator: Option<Vector3<f64>>,
+        grip_compensation: Option<f64>,
+    ) -> StrategyHold {
+        let mut gains = defaults;
+        let set = |axes: &mut [crate::control::impedance::AxisImpedance], k: Option<f64>| {
+            if let Some(k) = k {
+                for a in axes {
+                    a.stiffness = k;
+                    a.damping = 2.0 * (k * a.mass).sqrt();
+                }
+            }
+        };
+        set(&mut gains.axes[..3], hands.translation_stiffness_n_m);
+        set(&mut gains.axes[3..], hands.rotation_stiffness_nm_rad);
+        StrategyHold {
+            gains,
+            estimator,
+            grip_compensation,
+        }
+    }
+
     /// Holds both hands the strategy's way. The impedance restarts from a zero offset, so the
     /// hands' next references must start at their commands.
     pub fn apply(&self, c: &mut Controller) -> Result<(), ControlError> {

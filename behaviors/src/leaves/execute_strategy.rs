@@ -7,6 +7,11 @@
 //!    impedance on, the target-force estimator of eq. (29) on along the operational direction,
 //!    and the motion-error detector watching the object's expected displacement.
 //!
+//! With a goal, a cycle's `walk: {to: stance}` runs as a part of its own before the rest of the
+//! cycle: the hands hold the object softly at zero target force while the robot steps back to
+//! its stance ([`crate::leaves::cycle_hold`]), and the motion is planned from where the hands
+//! say the object rests after the walk ([`Part`]).
+//!
 //! The strategy's cycles run one at a time: each cycle is planned from the object's believed
 //! pose at its start, and at its end the believed pose is re-estimated from the held hands
 //! ([`ExecuteStrategy`]'s `believed_after_cycle`), so what one cycle loses (a turn that fell
@@ -27,10 +32,10 @@
 
 use std::rc::Rc;
 
-use haul_engine::{
-    In, Leaf, LeafKind, LeafSpec, Out, PortIndex, PortSpec, PortType, Status, TickCtx, Value,
-};
-use nalgebra::{Isometry3, Vector3};
+mod ports;
+
+use haul_engine::{In, Out, Status, TickCtx};
+use nalgebra::Isometry3;
 
 use crate::control::gait::footstep_planner::middle_frame;
 use crate::control::motion_error::MotionEvent;
@@ -39,8 +44,10 @@ use crate::leaves::cycle_hold::{StrategyHold, apply_stance_walk_hold};
 use crate::leaves::fail;
 use crate::leaves::strategy_cycle::{
     CyclePlan, CycleRefused, CycleWalking, Part, begin_cycle, believed_after_cycle,
-    stance_walk_due, wrap_angle,
+    believed_after_error, operational_direction, stance_walk_due, wrap_angle,
 };
+pub use crate::leaves::strategy_goal::parse_goal;
+use crate::leaves::strategy_goal::{arrived, closer_stance};
 use crate::robot_io::Side;
 use crate::strategy::{HandConvention, MotionPlan, hand_poses};
 
@@ -114,85 +121,7 @@ fn separation_counts(c: &crate::control::controller::Controller, side: Side) -> 
     !st.holding[i] || st.target_wrench[i].force.norm() > c.config().motion_error.contact_force_n
 }
 
-/// A goal port's value: `""` (no goal) or `"X,Y"` (world, m; `;` separates too, as in
-/// BehaviorTree.CPP's vector strings).
-pub fn parse_goal(text: &str) -> Result<Option<Vector3<f64>>, String> {
-    let t = text.trim();
-    if t.is_empty() {
-        return Ok(None);
-    }
-    let parts: Vec<&str> = t.split([',', ';']).map(str::trim).collect();
-    let nums: Vec<f64> = parts.iter().filter_map(|p| p.parse::<f64>().ok()).collect();
-    if parts.len() != 2 || nums.len() != 2 || !nums.iter().all(|v| v.is_finite()) {
-        return Err(format!(
-            "goal `{text}`: expected \"X,Y\", two finite numbers in metres"
-        ));
-    }
-    Ok(Some(Vector3::new(nums[0], nums[1], 0.0)))
-}
-
 impl ExecuteStrategy {
-    /// The leaf's declaration.
-    pub fn spec() -> LeafSpec {
-        LeafSpec {
-            name: "execute_strategy",
-            doc: "Fig. 12: object motion r(t) (eq. 1) -> hand poses -> whole-body IK, estimator (eq. 29) on; fails on motion error or hand separation.",
-            kind: LeafKind::Action,
-            ports: vec![
-                PortSpec::input("strategy", PortType::String, "strategy name")
-                    .with_default_key("strategy"),
-                PortSpec::input("grasp", PortType::String, "grasp pair in use")
-                    .with_default_key("grasp"),
-                PortSpec::input(
-                    "estimator",
-                    PortType::Bool,
-                    "target-force estimator of eq. (29) on (off: impedance against a zero target, as paper Table III's comparison)",
-                )
-                .with_default(Value::Bool(true)),
-                PortSpec::output(
-                    "failure",
-                    PortType::String,
-                    "why it failed: motion_error, hand_separation, out_of_reach (the next cycle is beyond the arms' reach, without the strategy's until_out_of_reach) or refused; none after success",
-                )
-                .with_default_key("exec_failure"),
-                PortSpec::inout(
-                    "cycles_done",
-                    PortType::Int,
-                    "cycles already done: read at the start (unset: 0) to resume after a re-grasp, written as each cycle ends, 0 again once the strategy completes",
-                )
-                .with_default_key("cycles_done"),
-                PortSpec::inout(
-                    "start_heading_rad",
-                    PortType::Float,
-                    "the object's believed heading when the strategy started, rad: written at a start, read on a resume (cycles_done > 0), so that keep_heading takes back the heading lost since the first start, not since the resume",
-                )
-                .with_default_key("strategy_start_heading"),
-                PortSpec::input(
-                    "goal",
-                    PortType::String,
-                    "where the object's frame origin should end: \"X,Y\" in the world, m; empty: no goal (the strategy works at arm's reach: its walk steps are left out and `until_goal` runs the cycles as written)",
-                )
-                .with_default(Value::Str("".into())),
-            ],
-        }
-    }
-
-    /// Builds an instance.
-    pub fn make(p: &PortIndex<'_>) -> Result<Box<dyn Leaf<MissionContext>>, String> {
-        Ok(Box::new(ExecuteStrategy {
-            strategy: p.input("strategy")?,
-            grasp: p.input("grasp")?,
-            estimator: p.input("estimator")?,
-            cycles_done_in: p.input("cycles_done")?,
-            cycles_done_out: p.output("cycles_done")?,
-            heading_in: p.input("start_heading_rad")?,
-            heading_out: p.output("start_heading_rad")?,
-            goal: p.input("goal")?,
-            failure_out: p.output("failure")?,
-            run: None,
-        }))
-    }
-
     fn start(&mut self, ctx: &mut TickCtx<'_, MissionContext>) -> Result<(), CycleRefused> {
         let name = ctx.read(&self.strategy).map_err(|e| e.to_string())?;
         let grasp = ctx.read(&self.grasp).map_err(|e| e.to_string())?;
@@ -250,12 +179,6 @@ impl ExecuteStrategy {
             &walking,
             Part::Motion,
         )?;
-        // Operational direction of eq. (29): against the hands' motion over the strategy's
-        // first step, the motion that loads the object first (raise: the weight; translate:
-        // friction; rotate about an edge: the tipping moment, whose force at the hands is along
-        // their arc, forward and up); the force on the robot (robot_io sign) opposes it. A
-        // first step that does not move the hands falls back on the net motion, then on up.
-        let first_end = first_step_end_s;
         let mean_hands = |pose: &Isometry3<f64>| {
             let hp = hand_poses(pose, &pair, &conv);
             0.5 * (hp[0].translation.vector + hp[1].translation.vector)
@@ -263,41 +186,17 @@ impl ExecuteStrategy {
         if goal.is_some() {
             walking.stance_in_object = closer_stance(&plan, &pose0, &mean_hands, &walking);
         }
-        let first = mean_hands(&plan.sample(first_end).pose) - mean_hands(&pose0);
-        let net = mean_hands(&plan.end_pose()) - mean_hands(&pose0);
-        let dir = if first.norm() > 1e-3 {
-            -first.normalize()
-        } else if net.norm() > 1e-3 {
-            -net.normalize()
-        } else {
-            Vector3::z()
-        };
-        // The strategy's hold (`hands:` in its YAML): stiffer rotation and grip compensation
-        // for strategies that hold the object at an angle; the controller's defaults otherwise.
-        let mut gains = m.controller.config().impedance;
-        if let Some(k) = strat.hands.translation_stiffness_n_m {
-            for a in &mut gains.axes[..3] {
-                // Critically damped against the axis' mass, ζ = 1: D = 2 √(K M).
-                a.stiffness = k;
-                a.damping = 2.0 * (k * a.mass).sqrt();
-            }
-        }
-        if let Some(k) = strat.hands.rotation_stiffness_nm_rad {
-            for a in &mut gains.axes[3..] {
-                // Critically damped against the axis' mass, ζ = 1: D = 2 √(K M).
-                a.stiffness = k;
-                a.damping = 2.0 * (k * a.mass).sqrt();
-            }
-        }
+        let dir = operational_direction(&plan, &pose0, first_step_end_s, &mean_hands);
         let grip_k = strat
             .hands
             .grip_compensation
             .then_some(m.config.grip_rot_stiffness_nm_rad);
-        let hold = StrategyHold {
-            gains,
-            estimator: estimator.then_some(dir),
-            grip_compensation: grip_k,
-        };
+        let hold = StrategyHold::of(
+            &strat.hands,
+            m.controller.config().impedance,
+            estimator.then_some(dir),
+            grip_k,
+        );
         let c = &mut m.controller;
         hold.apply(c).map_err(|e| e.to_string())?;
         let events_seen = c.state().events.len();
@@ -411,39 +310,9 @@ impl ExecuteStrategy {
             if now - t_err < SETTLE_S {
                 return Status::Running;
             }
-            // Believe the object is where the hands hold it (impedance on, they moved with
-            // it; eq. 16): each hand's measured pose, less its fixed offset from the
-            // calculator's, gives the object's orientation (the grasp holds the palm to the
-            // face) and, with the grasp points, its position. It is then released and falls
-            // back onto its base about the bottom edge it leans on, which stays put: keep that
-            // edge and the heading, drop the tilt. A re-grasp reaches for the points there.
-            let m = ctx.user();
-            let measured = m.controller.state().hand_pose;
-            let points = [run.pair.left, run.pair.right];
-            let nominal: [Isometry3<f64>; 2] =
-                std::array::from_fn(|i| measured[i] * run.corr[i].inverse());
-            let rots: [nalgebra::UnitQuaternion<f64>; 2] = std::array::from_fn(|i| {
-                nominal[i].rotation * run.conv.hand_in_contact[i].inverse()
-            });
-            let rot = rots[0].slerp(&rots[1], 0.5);
-            let held = 0.5
-                * (0..2)
-                    .map(|i| nominal[i].translation.vector - rot * Vector3::from(points[i]))
-                    .sum::<Vector3<f64>>();
-            let tilted = Isometry3::from_parts(nalgebra::Translation3::from(held), rot);
-            let (_, pitch, yaw) = rot.euler_angles();
-            let edge = if pitch >= 0.0 {
-                m.object.front_bottom_edge()
-            } else {
-                m.object.back_bottom_edge()
-            };
-            let e_obj = nalgebra::center(&edge.start_m, &edge.end_m);
-            let e_world = tilted * e_obj;
-            let flat = nalgebra::UnitQuaternion::from_euler_angles(0.0, 0.0, yaw);
-            let mut t = e_world.coords - flat * e_obj.coords;
-            t.z = run.start_z_m;
-            let pose = Isometry3::from_parts(nalgebra::Translation3::from(t), flat);
-            let shift = t - run.plan.sample(*t_err).pose.translation.vector;
+            let pose =
+                believed_after_error(ctx.user(), &run.corr, &run.pair, &run.conv, run.start_z_m);
+            let shift = pose.translation.vector - run.plan.sample(*t_err).pose.translation.vector;
             let (kind, text) = (
                 *kind,
                 format!(
@@ -491,15 +360,10 @@ impl ExecuteStrategy {
             );
             return self.begin_part(ctx, now, Part::Motion);
         }
-        // `until_goal`: arrived, or out of cycles short of the goal. Within the tolerance the
-        // cycles go on while one more is expected to end nearer the goal: while the distance
-        // left is more than half of what the last cycle covered (a pivot cycle moves the object
-        // 0.02-0.03 m, so stopping at the first cycle within 0.08 m left the object up to
-        // 0.08 m short, measured 0.071 m on the cupboard).
+        // `until_goal`: arrived (`strategy_goal::arrived`), or out of cycles short of it.
         let goal_left = goal_left(run, &pose).map(|(d, within)| {
-            let advance = run.goal_d_before.map_or(0.0, |d0| d0 - d);
             let last = run.cycle >= run.cycles;
-            (d, within && (last || advance <= 0.0 || d <= 0.5 * advance))
+            (d, within && (last || arrived(run.goal_d_before, d)))
         });
         run.goal_d_before = goal_left.map(|g| g.0);
         if let Some((d, false)) = goal_left
@@ -676,43 +540,8 @@ impl ExecuteStrategy {
     }
 }
 
-/// The stance a walk to the stance goes to: the one the strategy started from, moved towards the
-/// object by the farthest the hands reach forward in the first cycle (along the object's
-/// heading, from where they start). The hands then reach, at a cycle's farthest, where they
-/// were when the strategy was proved, rather than that much beyond it. Measured on the PC
-/// case (grasped 0.68 m up, its tip swings the hands 0.68 m x 0.03 rad = 20 mm forward):
-/// walking back to the probing stance itself, a cycle after the 15th was refused as out of
-/// reach by 1.2 mm over the IK's 3 mm tolerance, the stance walks' lateral errors (under the
-/// footstep planner's 1 cm) eating the little margin there was.
-fn closer_stance(
-    plan: &crate::strategy::MotionPlan,
-    pose0: &Isometry3<f64>,
-    mean_hands: &dyn Fn(&Isometry3<f64>) -> Vector3<f64>,
-    walking: &CycleWalking,
-) -> Isometry3<f64> {
-    let heading = crate::strategy::trajectory::heading_rotation(pose0);
-    let start = mean_hands(pose0);
-    let (t0, t1) = (plan.start_time_s(), plan.end_time_s());
-    let n = ((t1 - t0) / 0.01).ceil().max(1.0) as usize;
-    let reach = (0..=n)
-        .map(|k| {
-            let t = t0 + (t1 - t0) * k as f64 / n as f64;
-            (heading.inverse() * (mean_hands(&plan.sample(t).pose) - start)).x
-        })
-        .fold(0.0_f64, f64::max);
-    nalgebra::Translation3::new(reach, 0.0, 0.0) * walking.stance_in_object
-}
-
-/// With a goal and `until_goal`: the object's horizontal distance from the goal at `pose`, m,
-/// and whether that is within the tolerance.
 fn goal_left(run: &Run, pose: &Isometry3<f64>) -> Option<(f64, bool)> {
-    match (run.motion.until_goal, run.walking.goal) {
-        (Some(tol), Some(g)) => {
-            let d = (g - pose.translation.vector).xy().norm();
-            Some((d, d <= tol))
-        }
-        _ => None,
-    }
+    crate::leaves::strategy_goal::goal_left(run.motion.until_goal, run.walking.goal, pose)
 }
 
 impl haul_engine::Leaf<MissionContext> for ExecuteStrategy {

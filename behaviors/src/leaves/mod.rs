@@ -28,6 +28,7 @@ pub mod key_motion_spo;
 pub mod leaving_floor_spo;
 pub mod record;
 pub mod strategy_cycle;
+pub mod strategy_goal;
 pub mod tilt_slide_spo;
 pub mod walking;
 

@@ -482,3 +482,67 @@ pub(crate) fn sample_times(plan_t0: f64, steps: &[Step], cycles: usize) -> Vec<f
     out.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
     out
 }
+
+/// The object's pose after a motion error, from the held hands, as it will stand once released
+/// (`start_z_m`: the height of its frame standing on the floor).
+pub(crate) fn believed_after_error(
+    m: &MissionContext,
+    corr: &[Isometry3<f64>; 2],
+    pair: &GraspPair,
+    conv: &HandConvention,
+    start_z_m: f64,
+) -> Isometry3<f64> {
+    // Believe the object is where the hands hold it (impedance on, they moved with
+    // it; eq. 16): each hand's measured pose, less its fixed offset from the
+    // calculator's, gives the object's orientation (the grasp holds the palm to the
+    // face) and, with the grasp points, its position. It is then released and falls
+    // back onto its base about the bottom edge it leans on, which stays put: keep that
+    // edge and the heading, drop the tilt. A re-grasp reaches for the points there.
+    let measured = m.controller.state().hand_pose;
+    let points = [pair.left, pair.right];
+    let nominal: [Isometry3<f64>; 2] = std::array::from_fn(|i| measured[i] * corr[i].inverse());
+    let rots: [nalgebra::UnitQuaternion<f64>; 2] =
+        std::array::from_fn(|i| nominal[i].rotation * conv.hand_in_contact[i].inverse());
+    let rot = rots[0].slerp(&rots[1], 0.5);
+    let held = 0.5
+        * (0..2)
+            .map(|i| nominal[i].translation.vector - rot * Vector3::from(points[i]))
+            .sum::<Vector3<f64>>();
+    let tilted = Isometry3::from_parts(nalgebra::Translation3::from(held), rot);
+    let (_, pitch, yaw) = rot.euler_angles();
+    let edge = if pitch >= 0.0 {
+        m.object.front_bottom_edge()
+    } else {
+        m.object.back_bottom_edge()
+    };
+    let e_obj = nalgebra::center(&edge.start_m, &edge.end_m);
+    let e_world = tilted * e_obj;
+    let flat = nalgebra::UnitQuaternion::from_euler_angles(0.0, 0.0, yaw);
+    let mut t = e_world.coords - flat * e_obj.coords;
+    t.z = start_z_m;
+    Isometry3::from_parts(nalgebra::Translation3::from(t), flat)
+}
+
+/// The operational direction `r` of eq. (29) for a strategy whose first part is `plan` from
+/// `pose0`: against the hands' motion (`mean_hands`: their midpoint at an object pose) over
+/// the strategy's first step that moves the object (ending at `first_end_s`), the motion that
+/// loads the object first (raise: the weight; translate: friction; rotate about an edge: the
+/// tipping moment, whose force at the hands is along their arc, forward and up); the force on
+/// the robot (robot_io sign) opposes it. A first step that does not move the hands falls back
+/// on the net motion, then on up.
+pub(crate) fn operational_direction(
+    plan: &MotionPlan,
+    pose0: &Isometry3<f64>,
+    first_end_s: f64,
+    mean_hands: &dyn Fn(&Isometry3<f64>) -> Vector3<f64>,
+) -> Vector3<f64> {
+    let first = mean_hands(&plan.sample(first_end_s).pose) - mean_hands(pose0);
+    let net = mean_hands(&plan.end_pose()) - mean_hands(pose0);
+    if first.norm() > 1e-3 {
+        -first.normalize()
+    } else if net.norm() > 1e-3 {
+        -net.normalize()
+    } else {
+        Vector3::z()
+    }
+}
