@@ -56,12 +56,23 @@ motion:
   cycles: 7
   keep_heading: true
   until_out_of_reach: true
-  # with a goal: cycles until the object is within 0.08 m of it (a cycle moves it 0.02-0.03 m)
+  # with a goal: cycles until the object is within 0.08 m of it (a cycle moves it 0.02-0.03 m),
+  # and on while one more cycle is expected to end nearer (the distance left is more than half
+  # of the last cycle's advance)
   until_goal: { tolerance_m: 0.08, max_cycles: 40 }
   steps:
     # with a goal: first step back to the starting stance relative to where the object is
-    # believed to be (the hands hold it where it is), so that the arms never run out of reach;
-    # none is needed before the first cycle, and without a goal the step is left out
+    # believed to be, so that the arms never run out of reach; none is needed before the first
+    # cycle, and without a goal the step is left out. The walk runs as a part of its own: the
+    # hands hold the object softly (the controller's default impedance) while the target force
+    # ramps to zero before the first step, the estimator of eq. (29) off, and the rest of the
+    # cycle is planned from where the hands say the object rests after it
+    # (behaviors/src/leaves/cycle_hold.rs says why: held the strategy's way, eq. (29) followed
+    # the walking body's pull to +34 N, eq. (28) leaned the robot 0.1 m back, and the cupboard
+    # was tipped onto its back edge and stopped after four cycles). The stance walked to is the
+    # probing stance moved towards the object by the hands' farthest forward swing in a cycle
+    # (the tip: grasp height x 0.03 rad), so that a cycle's farthest reach is where the probes
+    # had the hands.
     - walk: { to: stance, duration_s: 6.0 }
     # tip forward onto the front edge
     - rotate: { about: front_bottom_edge, angle_rad: 0.03, duration_s: 0.3 }

@@ -400,7 +400,8 @@ pub struct MotionSpec {
     pub until_out_of_reach: bool,
     /// `until_goal: {tolerance_m}`: with a goal given to `execute_strategy`, `cycles` is a
     /// maximum: cycles repeat until the object's believed frame origin is within `tolerance_m`
-    /// of the goal, and each cycle's translations are shortened so as not to pass it (the
+    /// of the goal and one more cycle is not expected to end nearer (`strategy_goal::arrived`
+    /// in the leaves), and each cycle's translations are shortened so as not to pass it (the
     /// strategy fails with `goal_not_reached` if the cycles run out first). Without a goal the
     /// cycles run as written. Default: none.
     pub until_goal: Option<f64>,
