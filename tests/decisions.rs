@@ -227,7 +227,16 @@ fn check_decision(object: &str) {
         let latency = v["latency_s"]
             .as_f64()
             .unwrap_or_else(|| panic!("{object}: no physical event for {v}\n{trace}"));
-        assert!(latency >= 0.0, "{object}: verdict before the event: {v}");
+        // A tilt may come up to 30 ms before the ground truth's 2 mrad mark: the rate test
+        // fires once the object turns at 0.01 rad/s, and with the grip's deflection put back
+        // into θ_h (issue 12) it sees the turn at 1.6-1.7 mrad (measured on the four pivot
+        // objects, 17-21 ms early): a tilt in progress, not a guess (tests/probe_statics_sim.rs,
+        // `TILT_EARLY_S`, argues the bound).
+        let early_s = if v["event"] == "tilt" { 0.03 } else { 0.0 };
+        assert!(
+            latency >= -early_s,
+            "{object}: verdict before the event: {v}"
+        );
     }
     if expected == "lift" {
         // Saturation (Sec. III-C): the hands carry the weight when the floor lets go. The

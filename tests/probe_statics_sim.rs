@@ -66,8 +66,19 @@ fn check_tipped(file: &str, strategy: &str, tip: &str) {
     assert_eq!(j["strategy"], strategy, "{file}");
     let ts = probe(&j, "tilt_slide");
     let l = latency(ts);
-    assert!((0.0..=0.2).contains(&l), "{file}: tilt/slide latency {l} s");
+    assert!(
+        (-TILT_EARLY_S..=0.2).contains(&l),
+        "{file}: tilt/slide latency {l} s"
+    );
 }
+
+/// How early a tilt verdict may come before the ground truth's tilt onset, s. The simulator
+/// calls the tilt at 2 mrad past the least pitch (`haul::sim_world::TILT_EVENT_RAD`); the rate
+/// test fires once the object turns at β̇_th = 0.01 rad/s, and since the grip's deflection is
+/// put back into θ_h (issue 12) it sees the turn as it happens, 8-17 ms before the 2 mrad mark
+/// (measured). 30 ms at the slowest tilt that fires, 0.01 rad/s, is 0.3 mrad: the object has
+/// tipped at least 1.7 mrad at the verdict, a tilt in progress, not a guess.
+const TILT_EARLY_S: f64 = 0.03;
 
 /// A liftable object: lifted, with the floor letting go within 0.2 s before the verdict.
 fn check_lifted(object: &str) {
@@ -142,4 +153,56 @@ fn a_low_friction_slide_is_decided_within_0_2_s() {
     assert_eq!(j["strategy"], "push");
     let l = latency(ts);
     assert!((0.0..=0.2).contains(&l), "slide latency {l} s");
+}
+
+/// An object too heavy to lift, which tips under the push: still, then `tilt` (pivot), and the
+/// verdict within 0.2 s of the tilt.
+fn check_tilts_under_push(file: &str) {
+    let j = decide(&format!("tests/objects/{file}.yaml"));
+    let lf = probe(&j, "leaving_floor");
+    assert_eq!(lf["verdict"], "still", "{file}: {lf}");
+    let lift = j["object_max_lift_m"].as_f64().expect("max lift");
+    assert!(lift < 1e-3, "{file}: rose {lift} m");
+    let ts = probe(&j, "tilt_slide");
+    assert_eq!(ts["verdict"], "tilt", "{file}: {ts}");
+    assert_eq!(j["strategy"], "pivot", "{file}");
+    let l = latency(ts);
+    assert!(
+        (-TILT_EARLY_S..=0.2).contains(&l),
+        "{file}: tilt latency {l} s"
+    );
+}
+
+#[test]
+fn a_heavy_box_tipping_under_the_push_on_a_grippy_floor_is_not_read_as_a_slide() {
+    // 20 kg, μ 0.88: the push tips it at 37.5 N, a fifth of μ m g. The hands' pitch alone lagged
+    // the object's (the grip turns under the hands' damping torque) and the hands' x rate
+    // crossed the slide line first; the grip's deflection is now put back (tilt_slide_spo).
+    check_tilts_under_push("tip_under_push_grippy");
+}
+
+#[test]
+fn a_box_the_pull_tips_just_below_f_z_th_is_still() {
+    // 10.6 kg: the pull tips it about its far bottom edge at 19.6 N per hand; the reaction then
+    // lags the command as the hands rise, which the force test alone read as "lifted" at
+    // 18.8 N. Its lowest corner never rose.
+    check_tilts_under_push("tip_under_pull_near_cap");
+}
+
+#[test]
+fn a_lift_at_the_end_of_the_ramp_is_detected() {
+    check_lifted("tests/objects/lift_at_ramp_end.yaml");
+}
+
+#[test]
+fn a_light_box_on_casters_that_the_grasp_already_carries_is_lifted() {
+    // 1 kg: the grasp's own preload carries much of its weight, so the reaction, taken from
+    // the wrist reading at the probe start, never follows the command; the hands rise freely.
+    let object = "tests/objects/lift_light_on_casters.yaml";
+    let j = decide(object);
+    let lf = probe(&j, "leaving_floor");
+    assert_eq!(lf["verdict"], "lifted", "{object}: {lf}");
+    assert_eq!(j["strategy"], "lift", "{object}");
+    let l = latency(lf);
+    assert!((0.0..=0.2).contains(&l), "{object}: lift latency {l} s");
 }

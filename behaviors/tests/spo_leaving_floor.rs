@@ -9,6 +9,18 @@ const DT: f64 = 0.01; // the tree tick, s
 const RAMP: f64 = 6.0; // commanded force rate per hand, N/s (the leaf's default; 20 N in 3.3 s)
 const TAU: f64 = 0.05; // lag of the force-controlled reaction, s
 const NOISE: f64 = 0.05; // per-hand force noise amplitude, N
+/// The leaving-floor probe's translational damping per hand, N·s/m (`lift_probe_impedance`).
+const D: f64 = 400.0;
+
+/// Rise of a lifted object's lowest corner `dt` after the floor let go, m: the hands move at
+/// gap / D and the gap grows at the ramp rate, so the rise is RAMP dt² / (2 D).
+fn rise_after(dt: f64) -> f64 {
+    if dt > 0.0 {
+        RAMP * dt * dt / (2.0 * D)
+    } else {
+        0.0
+    }
+}
 
 /// Reaction of a first-order lag to the ramp k t: k (t - tau (1 - e^(-t/tau))).
 fn lagged(t: f64) -> f64 {
@@ -39,7 +51,10 @@ fn garbage_box_saturates_at_5_n_per_hand() {
             lagged(t).min(f_sat) + noise.next(NOISE),
             lagged(t).min(f_sat) + noise.next(NOISE),
         ];
-        if let Some(v) = d.update(t, [cmd, cmd], meas).unwrap() {
+        if let Some(v) = d
+            .update(t, [cmd, cmd], meas, rise_after(t - t_event))
+            .unwrap()
+        {
             verdict = Some(v.clone());
             break;
         }
@@ -59,7 +74,7 @@ fn garbage_box_saturates_at_5_n_per_hand() {
     // test must hold for `confirm_samples` = 3 ticks. With noise, at most one window (0.15 s)
     // plus the two further confirming ticks plus one tick, since a window entirely after the
     // kink holds only noise, whose slope (σ 0.33 N/s here) is far below 0.3 x the 12 N/s
-    // commanded rate.
+    // commanded rate. The floor's letting go (0.1 mm of rise) takes 0.115 s, inside that.
     assert!(
         latency > 0.0 && latency <= 0.15 + 3.0 * DT + 1e-9,
         "latency {latency}"
@@ -80,7 +95,7 @@ fn drawer_does_not_saturate_within_20_n() {
         let cmd = RAMP * t;
         // 26.4 kg: 129 N per hand to lift, never reached; the reaction keeps following.
         let meas = [lagged(t) + noise.next(NOISE), lagged(t) + noise.next(NOISE)];
-        if let Some(v) = d.update(t, [cmd, cmd], meas).unwrap() {
+        if let Some(v) = d.update(t, [cmd, cmd], meas, 0.0).unwrap() {
             verdict = Some(v.clone());
             break;
         }
@@ -98,14 +113,15 @@ fn drawer_does_not_saturate_within_20_n() {
 #[test]
 fn start_up_lag_is_not_taken_for_saturation() {
     // The hands reach the handles only at 0.4 s: the reaction stays at zero while the command
-    // rises, which by itself looks like saturation. The detector is not armed yet.
+    // rises, which by itself looks like saturation; the object stays on the floor.
     let mut d = LeavingFloorDetector::new(&set(), LeavingFloorConfig::default(), 20.0).unwrap();
     let mut verdict = None;
     for i in 0..2000 {
         let t = i as f64 * DT;
         let cmd = RAMP * t;
         let meas = if t < 0.4 { 0.0 } else { (cmd - 0.8).min(12.0) };
-        if let Some(v) = d.update(t, [cmd, cmd], [meas, meas]).unwrap() {
+        let rise = rise_after(t - 12.8 / RAMP);
+        if let Some(v) = d.update(t, [cmd, cmd], [meas, meas], rise).unwrap() {
             verdict = Some(v.clone());
             break;
         }
@@ -125,17 +141,93 @@ fn start_up_lag_is_not_taken_for_saturation() {
 #[test]
 fn bad_input_and_config_are_errors() {
     let mut d = LeavingFloorDetector::new(&set(), LeavingFloorConfig::default(), 20.0).unwrap();
-    d.update(1.0, [1.0, 1.0], [1.0, 1.0]).unwrap();
+    d.update(1.0, [1.0, 1.0], [1.0, 1.0], 0.0).unwrap();
     let e = d
-        .update(1.0, [1.0, 1.0], [1.0, 1.0])
+        .update(1.0, [1.0, 1.0], [1.0, 1.0], 0.0)
         .expect_err("time must increase");
     assert!(e.to_string().contains("does not follow"), "{e}");
-    let e = d.update(2.0, [1.0, f64::NAN], [1.0, 1.0]).expect_err("NaN");
+    let e = d
+        .update(2.0, [1.0, f64::NAN], [1.0, 1.0], 0.0)
+        .expect_err("NaN");
     assert!(e.message.contains("right command"), "{e}");
+    let e = d
+        .update(3.0, [1.0, 1.0], [1.0, 1.0], f64::NAN)
+        .expect_err("NaN rise");
+    assert!(e.message.contains("lowest rise"), "{e}");
     assert!(LeavingFloorDetector::new(&set(), LeavingFloorConfig::default(), -1.0).is_err());
     let bad = LeavingFloorConfig {
         saturation_ratio: 0.8,
         ..Default::default()
     };
     assert!(LeavingFloorDetector::new(&set(), bad, 20.0).is_err());
+}
+
+/// Runs a detector on `signal(t) -> (per-hand reaction, lowest-corner rise)` under the
+/// 6 N/s ramp to 20 N; returns the verdict.
+fn run(signal: impl Fn(f64) -> (f64, f64)) -> haul_behaviors::spo::LeavingFloorVerdict {
+    let mut d = LeavingFloorDetector::new(&set(), LeavingFloorConfig::default(), 20.0).unwrap();
+    for i in 0..2000 {
+        let t = i as f64 * DT;
+        let cmd = (RAMP * t).min(20.0);
+        let (meas, rise) = signal(t);
+        if let Some(v) = d.update(t, [cmd, cmd], [meas, meas], rise).unwrap() {
+            return v.clone();
+        }
+    }
+    panic!("no verdict in 20 s");
+}
+
+#[test]
+fn an_object_tipping_under_the_pull_is_not_lifted() {
+    // Issue 12: a 10.6 kg box grasped 0.58 m behind its far bottom edge tips at 19 N per
+    // hand. Held stiffly, it then turns about that edge: the reaction rises only as the hands
+    // do (about 1.2e3 N/m per hand), so behind the D = 400 N·s/m hands it lags the command
+    // with a time constant D / k = 0.34 s and looks saturated for a while. Its far edge stays
+    // on the floor: the lowest corner does not rise.
+    let (f_tip, tau_tip) = (12.0, 0.34);
+    let t_tip = f_tip / RAMP;
+    let v = run(|t| {
+        let cmd = RAMP * t;
+        let meas = if t < t_tip {
+            cmd
+        } else {
+            // First-order lag of the post-kink reaction behind the ramp.
+            let u = t - t_tip;
+            f_tip + RAMP * (u - tau_tip * (1.0 - (-u / tau_tip).exp()))
+        };
+        (meas.min(20.0), 0.0)
+    });
+    assert_eq!(v.outcome, LeavingFloorOutcome::Still, "{v:?}");
+}
+
+#[test]
+fn the_same_lag_with_the_floor_let_go_is_a_lift() {
+    // The control case of the test above: the same force signal, but the lowest corner rises
+    // as after a lift: the force test's saturation stands.
+    let t_kink = 12.0 / RAMP;
+    let v = run(|t| ((RAMP * t).min(12.0), rise_after(t - t_kink)));
+    assert_eq!(v.outcome, LeavingFloorOutcome::Lifted, "{v:?}");
+}
+
+#[test]
+fn an_object_the_grasp_already_carries_is_lifted() {
+    // A 1 kg box on casters that the grasp itself raised: its weight is in the tare, so the
+    // reaction never follows the command (the test is never armed), and the hands rise freely
+    // from the start of the ramp.
+    let v = run(|t| (0.0, rise_after(t)));
+    assert_eq!(v.outcome, LeavingFloorOutcome::Lifted, "{v:?}");
+    assert!(v.time_s < 0.5, "{v:?}");
+}
+
+#[test]
+fn a_lift_at_the_end_of_the_ramp_is_a_lift() {
+    // 18.1 N per hand lifts it, reached as the command nears its 20 N cap (measured on a
+    // 3.7 kg box): the slope test has no time; at the cap the corner has risen and the
+    // reaction stays 1.9 N per hand below the command.
+    let t_lift = 18.1 / RAMP;
+    let v = run(|t| ((RAMP * t).min(18.1), rise_after(t - t_lift)));
+    assert_eq!(v.outcome, LeavingFloorOutcome::Lifted, "{v:?}");
+    // A reaction that also stops short but with the floor still under the object is still.
+    let v = run(|t| ((RAMP * t).min(18.1), 0.0));
+    assert_eq!(v.outcome, LeavingFloorOutcome::Still, "{v:?}");
 }

@@ -48,6 +48,10 @@ pub struct MissionConfig {
     /// grip compensation (`hands: {grip_compensation: true}`); a property of the hand, not of
     /// the object (haul-sim models HRP-2's grip at 500 N·m/rad).
     pub grip_rot_stiffness_nm_rad: f64,
+    /// Translational stiffness of the robot's grip, N/m per hand: how far a hand moves against
+    /// the object it holds per newton (haul-sim models HRP-2's grip at 2e4 N/m). The
+    /// leaving-floor probe takes this stretch out of the hands' rise.
+    pub grip_lin_stiffness_n_m: f64,
 }
 
 /// The leaving-floor probe's impedance: translation as [`probe_impedance`] with D = 400 N·s/m
@@ -138,6 +142,7 @@ impl Default for MissionConfig {
             lift_probe_impedance: lift_probe_impedance(),
             push_probe_impedance: probe_impedance(60.0),
             grip_rot_stiffness_nm_rad: 500.0,
+            grip_lin_stiffness_n_m: 2.0e4,
         }
     }
 }

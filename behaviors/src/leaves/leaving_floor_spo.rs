@@ -40,7 +40,7 @@ use crate::leaves::fail;
 use crate::leaves::geometry::hand_pitch_rad;
 use crate::leaves::record::VerdictRecord;
 use crate::robot_io::{Side, Wrench};
-use crate::spo::{LeavingFloorDetector, LeavingFloorOutcome};
+use crate::spo::{FloorClearance, LeavingFloorDetector, LeavingFloorOutcome};
 
 /// Ramp used to unload the hands after a `still` verdict, s (about a second keeps the CoM
 /// target of eq. (28) from jumping, see `Controller::set_target_force`).
@@ -87,6 +87,10 @@ struct Run {
     z0_m: [f64; 2],
     /// Mean hand torque at the start (world), N·m.
     torque0_nm: Vector3<f64>,
+    /// The object's bottom corners from the grasp midpoint at the start.
+    clearance: Option<FloorClearance>,
+    /// The hands' y separation at the start, m (the object's roll from their rises).
+    span_y_m: f64,
 }
 
 /// Mean of both hands' measured torques, world, N·m (robot_io sign: on the hand).
@@ -102,6 +106,29 @@ fn hands_pitch_and_z(m: &MissionContext) -> (f64, [f64; 2], f64) {
     let pitch = 0.5 * (hand_pitch_rad(&p[0], &c[0]) + hand_pitch_rad(&p[1], &c[1]));
     let span = (p[0].translation.vector - p[1].translation.vector).norm();
     (pitch, [p[0].translation.z, p[1].translation.z], span)
+}
+
+/// Rise of the object's lowest bottom corner since the probe start, m, from the hands
+/// ([`FloorClearance`]): each grasp point of the object rose as its hand did less the grip's
+/// stretch under the added pull `meas` (N per hand, `MissionConfig::grip_lin_stiffness_n_m`);
+/// the object's pitch is the hands' plus the grip's deflection under their torque (as the tip
+/// observation), its roll the grasp points' rise difference over their separation. Infinite for
+/// an object without a known shape (no corners): the force test alone decides then.
+fn lowest_rise_m(m: &MissionContext, run: &Run, meas: [f64; 2]) -> f64 {
+    let Some(clearance) = &run.clearance else {
+        return f64::INFINITY;
+    };
+    let (pitch, z, _) = hands_pitch_and_z(m);
+    let k_lin = m.config.grip_lin_stiffness_n_m;
+    let dz = [
+        z[0] - run.z0_m[0] - meas[0] / k_lin,
+        z[1] - run.z0_m[1] - meas[1] / k_lin,
+    ];
+    let torque = mean_torque_nm(m);
+    let obj_pitch = (pitch - run.pitch0_rad)
+        + (torque.y - run.torque0_nm.y) / m.config.grip_rot_stiffness_nm_rad;
+    let roll = (dz[0] - dz[1]) / run.span_y_m.max(1e-3);
+    clearance.lowest_rise_m(0.5 * (dz[0] + dz[1]), obj_pitch, roll)
 }
 
 impl LeavingFloorSpo {
@@ -171,6 +198,12 @@ impl LeavingFloorSpo {
         let tare_n = [w[0].z, w[1].z];
         let (pitch0_rad, z0_m, _) = hands_pitch_and_z(m);
         let torque0_nm = mean_torque_nm(m);
+        let hands = &m.controller.state().hand_pose;
+        let (hl, hr) = (hands[0].translation.vector, hands[1].translation.vector);
+        let pose = *m.object.pose();
+        let corners: Vec<_> = m.object.contact_hull_m().iter().map(|c| pose * c).collect();
+        let clearance = FloorClearance::new(&corners, &(0.5 * (hl + hr)).into());
+        let span_y_m = (hl.y - hr.y).abs();
         // No jump when impedance restarts from a zero offset (see tilt_slide_spo).
         m.controller.hold();
         for s in Side::BOTH {
@@ -200,6 +233,8 @@ impl LeavingFloorSpo {
             pitch0_rad,
             z0_m,
             torque0_nm,
+            clearance,
+            span_y_m,
         });
         Ok(())
     }
@@ -225,9 +260,10 @@ impl LeavingFloorSpo {
         let cmd = [-st.target_wrench[0].force.z, -st.target_wrench[1].force.z];
         let f = m.hand_force_mean.mean();
         let meas = [tare[0] - f[0].z, tare[1] - f[1].z];
+        let rise = lowest_rise_m(m, run, meas);
         let Some(v) = run
             .det
-            .update(now, cmd, meas)
+            .update(now, cmd, meas, rise)
             .map_err(|e| e.to_string())?
             .cloned()
         else {
@@ -267,6 +303,7 @@ impl LeavingFloorSpo {
                 ("tip_pitch_rad".into(), tip_pitch_rad),
                 ("tip_roll_dz_m".into(), roll_dz_m),
                 ("tip_roll_rad".into(), roll_rad),
+                ("lowest_rise_m".into(), v.lowest_rise_m),
             ],
         });
         let verdict: Rc<str> = Rc::from(v.verdict.as_str());

@@ -56,12 +56,25 @@ fn mean_hands_m(m: &MissionContext) -> nalgebra::Vector3<f64> {
     0.5 * (p[0].translation.vector + p[1].translation.vector)
 }
 
+/// The probe's signals: the hands' mean x, m, and the object's pitch as the hands see it, rad.
+///
+/// Eq. (16) takes θ̇_h ≈ β̇, a rigid grip. HRP-2's grip turns under torque
+/// (`MissionConfig::grip_rot_stiffness_nm_rad`, a property of the hand), and the hands' own
+/// rotational impedance (damping 50 N·m·s/rad, inertia 5) resists a tipping object's turn, so the
+/// hands' pitch alone lags the object's: at 0.01 rad/s the damping torque of 0.5 N·m deflects the
+/// grip by 1 mrad, and an accelerating tip moved the hands ~1.4 h θ̇_h (measured on a 20 kg box
+/// tipping at 0.97 m, issue 12), above the slide-rate line `h β̇_th + ẋ_mrg`, while θ̇_h was still
+/// under β̇_th: "slide" for a tipping box. The grip's deflection under the measured torque about
+/// the grasp point (world y, the wrist sensors' reading) puts the lag back: β ≈ θ_h + τ_y / k_grip.
 fn hands_signal(m: &MissionContext) -> (f64, f64) {
-    let p = &m.controller.state().hand_pose;
+    let st = m.controller.state();
+    let p = &st.hand_pose;
     let c = &m.config.hand_convention.hand_in_contact;
+    let tau_y = 0.5 * (st.hand_wrench[0].torque.y + st.hand_wrench[1].torque.y);
     (
         0.5 * (p[0].translation.x + p[1].translation.x),
-        0.5 * (hand_pitch_rad(&p[0], &c[0]) + hand_pitch_rad(&p[1], &c[1])),
+        0.5 * (hand_pitch_rad(&p[0], &c[0]) + hand_pitch_rad(&p[1], &c[1]))
+            + tau_y / m.config.grip_rot_stiffness_nm_rad,
     )
 }
 

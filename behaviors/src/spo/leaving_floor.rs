@@ -13,11 +13,16 @@
 //!
 //! 1. least-squares slopes over a window of `window_s` of the commanded and measured sums;
 //! 2. *armed* once the measured slope has been at least `tracking_ratio` of the commanded one
-//!    (the hands are in contact and the reaction follows; this rejects the start-up lag);
-//! 3. *lifted* when armed, the command rises at `min_command_rate_n_s` or more, and the measured
-//!    slope falls below `saturation_ratio` of the commanded one; the saturation force is the
-//!    measured force per hand at that sample;
-//! 4. *still* when a hand's command reaches f_z,th (eq. 25 capped, 20 N in the paper; input).
+//!    (the hands are in contact and the reaction follows; reported, no longer a condition:
+//!    the corner rise of 3. rejects the start-up lag it was for);
+//! 3. *lifted* when the command rises at `min_command_rate_n_s` or more, and the measured
+//!    slope falls below `saturation_ratio` of the commanded one, *and* the object's lowest
+//!    bottom corner has risen `lift_rise_m` (the floor let go: an object that tips under the
+//!    pull also stops the reaction for a while, see [`crate::spo::floor_clearance`]); the
+//!    saturation force is the measured force per hand at that sample;
+//! 4. when a hand's command reaches f_z,th (eq. 25 capped, 20 N in the paper; input): *lifted*
+//!    if the lowest corner has risen `lift_rise_m` with the reaction `min_gap_n` below the
+//!    command, else *still*.
 //!
 //! # Latency
 //! After saturation the measured sum is flat; a fraction u of the window after the kink makes
@@ -57,11 +62,14 @@ pub struct LeavingFloorConfig {
     pub tracking_ratio: f64,
     /// Minimum rate of the commanded sum for the ratio to be meaningful, N/s (default 0.5).
     pub min_command_rate_n_s: f64,
-    /// Mean command per hand below which the test neither arms nor saturates, N (default 2.0).
+    /// Mean command per hand below which the test neither arms nor saturates, N (default 0.5).
     /// At the foot of the ramp the command rises at a small fraction of its final rate, and
     /// the hands' settling after the grasp moves the reading by tenths of a newton: measured,
-    /// that fired "lifted" on the 18 kg tool cart 0.08 N into the ramp. An object whose
-    /// weight is under twice this (0.4 kg) would lift before the test arms: out of scope.
+    /// that fired "lifted" on the 18 kg tool cart 0.08 N into the ramp when the force test
+    /// decided alone (the gate was 2.0 N then). The corner-rise condition now rejects that
+    /// (the cart stays on the floor), and 2.0 N held back the verdict on a 1 kg box that the
+    /// grasp itself had half lifted by 0.25 s (issue 12); 0.5 N keeps the slope ratio's
+    /// denominator well away from zero.
     pub min_force_n: f64,
     /// Gap between the commanded and the measured sums the saturation test also needs, N
     /// (default 1.5). The wrist z-force dips by up to 0.6 N per hand for about 0.05 s now and
@@ -76,6 +84,15 @@ pub struct LeavingFloorConfig {
     /// catch-up whose slope ratio is above 1, so a dip rarely passes three samples in a row
     /// together with the gap test, while a real saturation passes every sample from then on.
     pub confirm_samples: u32,
+    /// Rise of the object's lowest bottom corner, m, that must come with the saturation
+    /// (default 1e-4; see [`crate::spo::floor_clearance`]). A reaction that stops rising while
+    /// the object turns about a bottom edge (tipping under the pull) is not a lift: the force
+    /// follows again once the hands have moved. After a real lift the hands rise at
+    /// `gap / D`, the gap growing at the ramp rate: 6 N/s per hand against the probe's
+    /// D = 400 N·s/m give `0.0075 t²` m, 0.1 mm after 0.115 s. Before saturation the estimate
+    /// stays within ±0.03 mm of zero (grip stretch and turn, measured on a 10.6 kg box), so
+    /// 0.1 mm is three times that.
+    pub lift_rise_m: f64,
 }
 
 impl Default for LeavingFloorConfig {
@@ -85,9 +102,10 @@ impl Default for LeavingFloorConfig {
             saturation_ratio: 0.3,
             tracking_ratio: 0.7,
             min_command_rate_n_s: 0.5,
-            min_force_n: 2.0,
+            min_force_n: 0.5,
             min_gap_n: 1.5,
             confirm_samples: 3,
+            lift_rise_m: 1e-4,
         }
     }
 }
@@ -116,6 +134,8 @@ pub struct LeavingFloorVerdict {
     pub measured_n: [f64; 2],
     /// Commanded force per hand at the verdict, N.
     pub command_n: [f64; 2],
+    /// Rise of the object's lowest bottom corner at the verdict, m (as fed to `update`).
+    pub lowest_rise_m: f64,
 }
 
 /// The leaving-floor state machine.
@@ -151,6 +171,8 @@ impl LeavingFloorDetector {
             && c.min_force_n >= 0.0
             && c.min_gap_n.is_finite()
             && c.min_gap_n >= 0.0
+            && c.lift_rise_m.is_finite()
+            && c.lift_rise_m >= 0.0
             && c.saturation_ratio > 0.0
             && c.saturation_ratio < c.tracking_ratio
             && c.tracking_ratio <= 1.0;
@@ -190,11 +212,14 @@ impl LeavingFloorDetector {
     }
 
     /// Feeds one sample; returns the verdict once there is one (then it never changes).
+    /// `lowest_rise_m` is the rise of the object's lowest bottom corner since the probe start,
+    /// m, as the hands see it ([`crate::spo::FloorClearance`]).
     pub fn update(
         &mut self,
         t_s: f64,
         command_n: [f64; 2],
         measured_n: [f64; 2],
+        lowest_rise_m: f64,
     ) -> Result<Option<&LeavingFloorVerdict>, SpoError> {
         if self.verdict.is_some() {
             return Ok(self.verdict.as_ref());
@@ -208,6 +233,7 @@ impl LeavingFloorDetector {
                 ("right command", command_n[1]),
                 ("left measured", measured_n[0]),
                 ("right measured", measured_n[1]),
+                ("lowest rise", lowest_rise_m),
             ],
         )?;
         self.last_t_s = Some(t_s);
@@ -222,13 +248,18 @@ impl LeavingFloorDetector {
             if ratio >= self.config.tracking_ratio {
                 self.armed = true;
             }
-            if self.armed && ratio < self.config.saturation_ratio && gap_n >= self.config.min_gap_n
-            {
+            // Not gated on `armed` any more: the start-up lag it rejected never comes with a
+            // rise of the lowest corner, and an object the grasp had already lifted (a 1 kg
+            // box on casters, its weight in the tare) never makes the reaction follow.
+            if ratio < self.config.saturation_ratio && gap_n >= self.config.min_gap_n {
                 self.saturated_samples += 1;
             } else {
                 self.saturated_samples = 0;
             }
-            if self.saturated_samples >= self.config.confirm_samples.max(1) {
+            // The force says saturated; the floor let go only if the lowest corner rose too.
+            if self.saturated_samples >= self.config.confirm_samples.max(1)
+                && lowest_rise_m >= self.config.lift_rise_m
+            {
                 self.verdict = Some(LeavingFloorVerdict {
                     outcome: LeavingFloorOutcome::Lifted,
                     verdict: self.lift_verdict.clone(),
@@ -236,18 +267,34 @@ impl LeavingFloorDetector {
                     time_s: t_s,
                     measured_n,
                     command_n,
+                    lowest_rise_m,
                 });
                 return Ok(self.verdict.as_ref());
             }
         }
         if command_n.iter().any(|f| *f >= self.f_z_th_n) {
+            // At f_z,th the ramp flattens and the slope test means nothing; the floor has let
+            // go if the lowest corner rose and the reaction stays below the command (a lift at
+            // the very end of the ramp: measured, a 3.7 kg box, 18.1 of 20 N per hand, 0.2 mm).
+            let gap_n = (command_n[0] + command_n[1]) - (measured_n[0] + measured_n[1]);
+            let lifted = lowest_rise_m >= self.config.lift_rise_m && gap_n >= self.config.min_gap_n;
+            let (outcome, verdict, strategy) = if lifted {
+                (
+                    LeavingFloorOutcome::Lifted,
+                    self.lift_verdict.clone(),
+                    Some(self.lift_strategy.clone()),
+                )
+            } else {
+                (LeavingFloorOutcome::Still, "still".into(), None)
+            };
             self.verdict = Some(LeavingFloorVerdict {
-                outcome: LeavingFloorOutcome::Still,
-                verdict: "still".into(),
-                strategy: None,
+                outcome,
+                verdict,
+                strategy,
                 time_s: t_s,
                 measured_n,
                 command_n,
+                lowest_rise_m,
             });
         }
         Ok(self.verdict.as_ref())

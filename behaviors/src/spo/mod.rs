@@ -6,15 +6,18 @@
 //!   strategies' YAML key motions.
 //! * [`tilt_slide`]: Object Tilt / Slide Detection (Sec. III-B), an instance of the matcher.
 //! * [`leaving_floor`]: Object Leaving Floor Detection (Sec. III-C), a force-slope test (its
-//!   module doc says why it is not a key-motion pattern).
+//!   module doc says why it is not a key-motion pattern), with [`floor_clearance`], the rise of
+//!   the object's lowest corner that tells a lift from a tip.
 
 pub mod error;
+pub mod floor_clearance;
 pub mod key_motion_matcher;
 pub mod leaving_floor;
 pub mod slope_window;
 pub mod tilt_slide;
 
 pub use error::SpoError;
+pub use floor_clearance::FloorClearance;
 pub use key_motion_matcher::{Candidate, KeyMotionMatcher, Match};
 pub use leaving_floor::{
     LeavingFloorConfig, LeavingFloorDetector, LeavingFloorOutcome, LeavingFloorVerdict,
