@@ -100,7 +100,7 @@ fn run(
         let t = i as f64 * DT;
         let m = motion(t);
         let hands = noisy([m * h0[0], m * h0[1]], &mut n);
-        if let Some(v) = p.update(t, &hands).unwrap() {
+        if let Some(v) = p.update(t, &hands, &Vector3::zeros()).unwrap() {
             return (v.verdict.clone(), v.strategy.clone(), v.time_s);
         }
     }
@@ -149,7 +149,10 @@ fn rates_are_the_least_squares_slopes_of_the_displacement() {
     for i in 0..30 {
         let t = i as f64 * DT;
         let m = Translation3::new(0.05 * t, 0.0, 0.0) * yaw(0.03 * t);
-        last = Some(e.update(t, &[m * h0[0], m * h0[1]]).unwrap());
+        last = Some(
+            e.update(t, &[m * h0[0], m * h0[1]], &Vector3::zeros())
+                .unwrap(),
+        );
     }
     let mo = last.unwrap();
     // A translation does not rotate, so the rotation increment is the yaw alone: γ = 0.03 t
@@ -159,10 +162,16 @@ fn rates_are_the_least_squares_slopes_of_the_displacement() {
     assert!(mo.rate[4].unwrap().abs() < 1e-9 && mo.rate[3].unwrap().abs() < 1e-9);
     assert!((mo.displacement[5] - 0.03 * 0.29).abs() < 1e-12);
     // Bad input is an error, not a panic.
-    assert!(e.update(0.29, &h0).is_err(), "time must increase");
+    assert!(
+        e.update(0.29, &h0, &Vector3::zeros()).is_err(),
+        "time must increase"
+    );
     let mut bad = h0;
     bad[0].translation.x = f64::NAN;
-    let err = e.update(1.0, &bad).unwrap_err().to_string();
+    let err = e
+        .update(1.0, &bad, &Vector3::zeros())
+        .unwrap_err()
+        .to_string();
     assert!(err.contains("not finite"), "{err}");
     assert!(HandMotionEstimate::new(0.0).is_err());
 }

@@ -92,7 +92,7 @@ fn drawer_does_not_saturate_within_20_n() {
     let mut verdict = None;
     for i in 0..2000 {
         let t = i as f64 * DT;
-        let cmd = RAMP * t;
+        let cmd = (RAMP * t).min(20.0);
         // 26.4 kg: 129 N per hand to lift, never reached; the reaction keeps following.
         let meas = [lagged(t) + noise.next(NOISE), lagged(t) + noise.next(NOISE)];
         if let Some(v) = d.update(t, [cmd, cmd], meas, 0.0).unwrap() {
@@ -104,8 +104,10 @@ fn drawer_does_not_saturate_within_20_n() {
     assert_eq!(v.outcome, LeavingFloorOutcome::Still);
     assert_eq!(v.verdict, "still");
     assert!(v.strategy.is_none());
-    // The command reaches 20 N at t = 20 / RAMP (one tick of rounding allowed).
-    assert!((v.time_s - 20.0 / RAMP).abs() <= DT + 1e-9, "{}", v.time_s);
+    // The command reaches 20 N at t = 20 / RAMP and is held there for HOLD_AT_CAP_S (one tick
+    // of rounding allowed).
+    let t_still = 20.0 / RAMP + haul_behaviors::spo::leaving_floor::HOLD_AT_CAP_S;
+    assert!((v.time_s - t_still).abs() <= DT + 1e-9, "{}", v.time_s);
     assert!(v.command_n[0] >= 20.0);
     assert!(d.armed());
 }

@@ -1,16 +1,39 @@
-//! Diagnostic: a box alone on the floor pushed along +x at a point of its near face with a
-//! slowly ramping force; prints the object's origin drift, pitch and floor reaction.
-//! `cargo run --release -p haul-sim --example tip_push -- OBJECT.yaml [RATE_N_S] [X Z]`
+//! The simulator's statics of tipping, without a robot: an object alone on the floor pushed
+//! along +x at a point of its near face (by default its first grasp pair's height and depth)
+//! by a force ramping at RATE N/s from t = 1 s; prints every 50 ms the push, the object
+//! frame's drift, its forward pitch and the floor's normal and friction forces. Compare the
+//! push at which the pitch takes off with `m g c / h` (c the centre of mass's distance behind
+//! the far bottom edge, h the push height): issue 12 used it to tell a simulator creep from a
+//! probe that misreads a tilt (the box tipped at the statics' 37.5 N, no creep before it).
+//!
+//! `cargo run --release -p haul-sim --example tip_push -- OBJECT.yaml [RATE_N_S [X_M Z_M]]`
 use haul_sim::{Disturbance, GripCommand, JointTargets, ObjectSource, World, WorldConfig};
 use nalgebra::Vector3;
 
+fn arg(a: &[String], i: usize, default: f64) -> f64 {
+    a.get(i).map_or(default, |s| {
+        s.parse().unwrap_or_else(|_| {
+            eprintln!("tip_push: argument {i} `{s}` is not a number");
+            std::process::exit(2)
+        })
+    })
+}
+
 fn main() {
     let a: Vec<String> = std::env::args().collect();
-    let spec = haul_sim::objects::load_object_file(std::path::Path::new(&a[1])).expect("object");
-    let rate: f64 = a.get(2).map_or(8.0, |s| s.parse().unwrap());
+    let Some(path) = a.get(1) else {
+        eprintln!("usage: tip_push OBJECT.yaml [RATE_N_S [X_M Z_M]]");
+        std::process::exit(2)
+    };
+    let spec =
+        haul_sim::objects::load_object_file(std::path::Path::new(path)).unwrap_or_else(|e| {
+            eprintln!("tip_push: {e}");
+            std::process::exit(2)
+        });
+    let rate = arg(&a, 2, 8.0);
     let g = &spec.kinematic.grasp_points[0];
-    let px: f64 = a.get(3).map_or(g.left_m[0], |s| s.parse().unwrap());
-    let pz: f64 = a.get(4).map_or(g.left_m[2], |s| s.parse().unwrap());
+    let px = arg(&a, 3, g.left_m[0]);
+    let pz = arg(&a, 4, g.left_m[2]);
     let mut cfg = WorldConfig::objects_only();
     cfg.object = Some(ObjectSource::Spec(Box::new(spec)));
     let mut w = World::new(cfg).expect("world");

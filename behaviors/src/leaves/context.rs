@@ -92,6 +92,27 @@ pub fn lift_probe_impedance() -> ImpedanceParams {
     p
 }
 
+/// The tilt/slide probe's impedance: as [`probe_impedance`] with D = 40 N·s/m and a
+/// translational mass of 4 kg (was 10 kg and D = 60, issue 12).
+///
+/// Once an object slides, its excess of push over friction `e` drives the hands and the object
+/// together: `(m + 2 M) ẍ + 2 D ẋ = e`. With M = 10 the velocity lagged the quasi-static `e / 2D`
+/// by `(m + 20) / 120` s, 0.2-0.3 s for the light objects that slide on casters, and those slides
+/// were called 0.22-0.40 s after their onset (a 500-box sweep: 30 of 457 verdicts late). M = 4
+/// and D = 40 shorten that lag to `(m + 8) / 80` s and halve the excess the slide-rate threshold
+/// needs. Measured on three such boxes and the catalog's slides: 0.10-0.19 s after the onset (M = 2
+/// did as well, 0.10-0.18 s, but then the cupboard's pivot, which starts from where this probe
+/// leaves the object, lost its left hand in cycle 5; at M = 4 all four pivots pass: the pivots'
+/// sensitivity to their start is a known gap, README). Against the grasp (k_g = 2e4 N/m,
+/// c_g = 300 N·s/m) ζ = (D + c_g) / (2 √(k_g M)) = 340 / 566 = 0.60 (was 0.40).
+pub fn push_probe_impedance() -> ImpedanceParams {
+    let mut p = probe_impedance(40.0);
+    for a in &mut p.axes[..3] {
+        a.mass = 4.0;
+    }
+    p
+}
+
 /// The probes' hand impedance: compliant, so that the hands follow the object (eq. 16), with
 /// translational damping `damping_n_s_m` (rotation: M, D, K = 5, 50, 5).
 ///
@@ -101,11 +122,10 @@ pub fn lift_probe_impedance() -> ImpedanceParams {
 /// threshold), and a tipping object is held back by the rotational stiffness. During a probe
 /// the stiffness is nearly zero, so a hand moves at e / D; the small K that remains pulls a
 /// hand back to its reference over D / K ≥ 10 s, so that sensor bias cannot walk it away.
-/// - Tilt/slide push: D = 60 N·s/m, so 0.6 N over friction slides the object at 0.01 m/s, the
-///   slide-rate threshold (D = 200 made the verdicts come 0.23-0.33 s after the slide onset,
-///   over issue 4's 0.2 s; at D = 100 slides on casters, μ 0.03-0.04, still came 0.21-0.28 s
-///   after it, issue 12; at 60, 0.17-0.21 s, measured). Against the grasp (k_g = 2e4 N/m, c_g = 300 N·s/m, see haul-sim's
-///   grasp) ζ = (D + c_g) / (2 √(k_g M)) = 360 / 894 = 0.40.
+/// - Tilt/slide push ([`push_probe_impedance`], D = 40 N·s/m and M = 4 kg now): D = 200 made
+///   the verdicts come 0.23-0.33 s after the slide onset, over issue 4's 0.2 s; at D = 100
+///   slides on casters, μ 0.03-0.04, still came 0.21-0.28 s after it (issue 12); at 60 with
+///   M = 10, 0.17-0.21 s on the test objects, but 0.2-0.4 s on light boxes of the sweep.
 /// - Leaving-floor pull, with free rotation (before issue 12; now [`lift_probe_impedance`]):
 ///   D = 800 N·s/m. The test is on force slopes, and with D = 200 the wrist
 ///   z-force rang by ±0.6 N (measured on the speaker cabinet), which made the 0.15 s slope ratio
@@ -140,7 +160,7 @@ impl Default for MissionConfig {
             // 0.4 rad inward, level: reach measured in `reaching_convention`'s doc.
             hand_convention: reaching_convention(0.4, 0.0),
             lift_probe_impedance: lift_probe_impedance(),
-            push_probe_impedance: probe_impedance(60.0),
+            push_probe_impedance: push_probe_impedance(),
             grip_rot_stiffness_nm_rad: 500.0,
             grip_lin_stiffness_n_m: 2.0e4,
         }

@@ -35,6 +35,7 @@ use haul_engine::{
 };
 use nalgebra::Vector3;
 
+use crate::control::controller::RampProfile;
 use crate::leaves::context::MissionContext;
 use crate::leaves::fail;
 use crate::leaves::geometry::hand_pitch_rad;
@@ -218,7 +219,11 @@ impl LeavingFloorSpo {
                 force: down * f_th,
                 torque: Vector3::zeros(),
             };
-            c.set_target_force(s, target, f_th / rate)
+            // At a constant rate (issue 12): along a minimum-jerk ramp the command's slope fell
+            // to zero near f_z,th, so a lift there (0.8-0.95 f_z,th) made the reaction part
+            // from the command only slowly, and its verdict came 0.2-0.37 s after the floor let
+            // go; at a constant rate the gap, and the hands' rise, grow at the ramp rate.
+            c.set_target_force_along(s, target, f_th / rate, RampProfile::Linear)
                 .map_err(|e| e.to_string())?;
         }
         m.record.note(

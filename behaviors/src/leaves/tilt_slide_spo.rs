@@ -15,6 +15,7 @@ use haul_engine::{
 };
 use nalgebra::Vector3;
 
+use crate::control::controller::RampProfile;
 use crate::leaves::context::MissionContext;
 use crate::leaves::fail;
 use crate::leaves::geometry::hand_pitch_rad;
@@ -162,7 +163,10 @@ impl TiltSlideSpo {
             force: back * f_lim,
             torque: Vector3::zeros(),
         };
-        restart_impedance(&mut m.controller, target, f_lim / rate)?;
+        // At a constant rate (issue 12): along a minimum-jerk ramp the commanded push rose at
+        // half its mean rate in the first fifth of the ramp, where objects on casters slide,
+        // and their hands took 0.2-0.4 s to reach the slide-rate threshold.
+        restart_impedance(&mut m.controller, target, f_lim / rate, RampProfile::Linear)?;
         // Compliant while pushing, so that the hands follow a sliding or tipping object
         // (eq. 16; see `leaves::context::probe_impedance`).
         for s in crate::robot_io::Side::BOTH {
@@ -262,7 +266,12 @@ impl TiltSlideSpo {
         });
         // Hold the hands where they are commanded now (offset included), restart impedance
         // from a zero offset on that reference, and take the push off.
-        restart_impedance(&mut m.controller, Wrench::default(), UNLOAD_RAMP_S)?;
+        restart_impedance(
+            &mut m.controller,
+            Wrench::default(),
+            UNLOAD_RAMP_S,
+            RampProfile::MinJerk,
+        )?;
         run.unloading = true;
         ctx.write(&self.verdict_out, Rc::from(v.verdict.as_str()))
             .map_err(|e| e.to_string())?;

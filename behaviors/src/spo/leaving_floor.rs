@@ -93,7 +93,18 @@ pub struct LeavingFloorConfig {
     /// stays within ±0.03 mm of zero (grip stretch and turn, measured on a 10.6 kg box), so
     /// 0.1 mm is three times that.
     pub lift_rise_m: f64,
+    /// Time the command is held at f_z,th before the verdict is `still`, s (default
+    /// `HOLD_AT_CAP_S`).
+    pub hold_at_cap_s: f64,
 }
+
+/// Default of [`LeavingFloorConfig::hold_at_cap_s`], s. The probe's ramp runs at a constant
+/// rate to f_z,th and stops there. An object the pull tips follows the command only as the hands
+/// rise, with a time constant `D L² / K_r` (D the pull's damping, L the grasp's distance from the
+/// edge it turns about, K_r the hands' and grip's rotational stiffness in series): 0.34 s for a
+/// 0.58 m lever, so 0.5 s lets it close three quarters of its lag; a lift in that time (its weight
+/// share just under f_z,th) is then seen by the corner rise.
+pub const HOLD_AT_CAP_S: f64 = 0.5;
 
 impl Default for LeavingFloorConfig {
     fn default() -> Self {
@@ -106,6 +117,7 @@ impl Default for LeavingFloorConfig {
             min_gap_n: 1.5,
             confirm_samples: 3,
             lift_rise_m: 1e-4,
+            hold_at_cap_s: HOLD_AT_CAP_S,
         }
     }
 }
@@ -150,6 +162,8 @@ pub struct LeavingFloorDetector {
     armed: bool,
     /// Consecutive samples that passed the saturation test.
     saturated_samples: u32,
+    /// When the command first reached f_z,th, s.
+    at_cap_since_s: Option<f64>,
     last_t_s: Option<f64>,
     verdict: Option<LeavingFloorVerdict>,
 }
@@ -173,6 +187,8 @@ impl LeavingFloorDetector {
             && c.min_gap_n >= 0.0
             && c.lift_rise_m.is_finite()
             && c.lift_rise_m >= 0.0
+            && c.hold_at_cap_s.is_finite()
+            && c.hold_at_cap_s >= 0.0
             && c.saturation_ratio > 0.0
             && c.saturation_ratio < c.tracking_ratio
             && c.tracking_ratio <= 1.0;
@@ -206,6 +222,7 @@ impl LeavingFloorDetector {
             meas: SlopeWindow::new(c.window_s),
             armed: false,
             saturated_samples: 0,
+            at_cap_since_s: None,
             last_t_s: None,
             verdict: None,
         })
@@ -273,9 +290,12 @@ impl LeavingFloorDetector {
             }
         }
         if command_n.iter().any(|f| *f >= self.f_z_th_n) {
-            // At f_z,th the ramp flattens and the slope test means nothing; the floor has let
-            // go if the lowest corner rose and the reaction stays below the command (a lift at
-            // the very end of the ramp: measured, a 3.7 kg box, 18.1 of 20 N per hand, 0.2 mm).
+            // At f_z,th the ramp stops and the slope test means nothing; the floor has let go
+            // if the lowest corner rose and the reaction stays below the command (a lift at the
+            // very end of the ramp: measured, a 3.7 kg box, 18.1 of 20 N per hand, 0.2 mm).
+            // The command is held `hold_at_cap_s` for the reaction to catch up first: an object
+            // the pull had tipped follows the command only as fast as the hands rise.
+            let since = *self.at_cap_since_s.get_or_insert(t_s);
             let gap_n = (command_n[0] + command_n[1]) - (measured_n[0] + measured_n[1]);
             let lifted = lowest_rise_m >= self.config.lift_rise_m && gap_n >= self.config.min_gap_n;
             let (outcome, verdict, strategy) = if lifted {
@@ -284,8 +304,10 @@ impl LeavingFloorDetector {
                     self.lift_verdict.clone(),
                     Some(self.lift_strategy.clone()),
                 )
-            } else {
+            } else if t_s - since >= self.config.hold_at_cap_s - 1e-9 {
                 (LeavingFloorOutcome::Still, "still".into(), None)
+            } else {
+                return Ok(None);
             };
             self.verdict = Some(LeavingFloorVerdict {
                 outcome,

@@ -3,7 +3,7 @@
 
 use nalgebra::{DMatrix, DVector, Vector3};
 
-use super::{ControlError, Controller, ForceRamp};
+use super::{ControlError, Controller, ForceRamp, RampProfile};
 use crate::control::force_limit::hand_force_limit;
 use crate::model::{KinematicState, gravity_torques};
 use crate::robot_io::{Side, Wrench};
@@ -25,6 +25,20 @@ impl Controller {
         side: Side,
         target: Wrench,
         ramp_s: f64,
+    ) -> Result<(), ControlError> {
+        self.set_target_force_along(side, target, ramp_s, RampProfile::MinJerk)
+    }
+
+    /// As [`Controller::set_target_force`], along `profile` ([`RampProfile::Linear`]: at a
+    /// constant rate, for the probes' quasi-static ramps of a few N/s, where eq. (28)'s CoM
+    /// shift is a piecewise-linear ZMP reference that preview control tracks as it tracks a
+    /// walking pattern's).
+    pub fn set_target_force_along(
+        &mut self,
+        side: Side,
+        target: Wrench,
+        ramp_s: f64,
+        profile: RampProfile,
     ) -> Result<(), ControlError> {
         if !target
             .force
@@ -72,6 +86,7 @@ impl Controller {
                 to: target,
                 start_s: self.state.time_s + self.config.force_ramp_lead_s,
                 duration_s: ramp_s,
+                profile,
             });
         }
         Ok(())

@@ -35,6 +35,7 @@ use crate::robot_io::{ForceSensor, GRASP_FRAMES, GripRequest, Side, Wrench};
 
 pub use error::ControlError;
 use force_ramp::ForceRamp;
+pub use force_ramp::RampProfile;
 
 /// IK step used to decide whether a requested pose is reachable, s.
 const REACH_CHECK_DT_S: f64 = 0.02;

@@ -88,10 +88,15 @@ impl ObjectMotion {
     }
 }
 
-/// The object motion estimated from the hands' poses (eq. 16; module doc).
+/// The object motion estimated from the hands' poses (eq. 16; module doc), plus the grip's
+/// rotational deflection: the object turns as the hands do plus the grip's turn under their
+/// torque (issue 12: the hands' rotational damping held a tipping object's hands back, and
+/// their pitch alone lagged the object's enough for a tilt to read as a slide).
 #[derive(Clone, Debug)]
 pub struct HandMotionEstimate {
     start: Option<HandPair>,
+    /// The grip's turn at the first sample, rad (world roll, pitch, yaw).
+    grip0_rad: Option<Vector3<f64>>,
     last_t_s: Option<f64>,
     windows: [SlopeWindow; 6],
 }
@@ -107,16 +112,29 @@ impl HandMotionEstimate {
         }
         Ok(HandMotionEstimate {
             start: None,
+            grip0_rad: None,
             last_t_s: None,
             windows: std::array::from_fn(|_| SlopeWindow::new(window_s)),
         })
     }
 
-    /// Feeds the hands' poses at `t_s`; the first sample is the probe's start pose. Errors on
-    /// a time that does not increase or a non-finite pose.
-    pub fn update(&mut self, t_s: f64, hands: &HandPair) -> Result<ObjectMotion, SpoError> {
+    /// Feeds the hands' poses at `t_s` and the grip's turn `grip_rad` then (the mean hand
+    /// torque about the grasp point over the grip's rotational stiffness, world axes, rad; zero
+    /// for a rigid grip); the first sample is the probe's start. Errors on a time that does not
+    /// increase or a non-finite pose.
+    pub fn update(
+        &mut self,
+        t_s: f64,
+        hands: &HandPair,
+        grip_rad: &Vector3<f64>,
+    ) -> Result<ObjectMotion, SpoError> {
         let start = *self.start.get_or_insert(*hands);
-        let d = hands_displacement(&start, hands);
+        let grip0 = *self.grip0_rad.get_or_insert(*grip_rad);
+        let mut d = hands_displacement(&start, hands);
+        // Small angles: the fixed-axis increments add the grip's turn component by component.
+        for k in 0..3 {
+            d[3 + k] += grip_rad[k] - grip0[k];
+        }
         let named: Vec<(&str, f64)> = COMPONENT_NAMES.iter().copied().zip(d).collect();
         check_sample(DETECTOR, self.last_t_s, t_s, &named)?;
         self.last_t_s = Some(t_s);

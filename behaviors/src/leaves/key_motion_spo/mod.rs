@@ -51,6 +51,7 @@ use haul_engine::{
 };
 use nalgebra::Vector3;
 
+use crate::control::controller::RampProfile;
 use crate::leaves::context::MissionContext;
 use crate::leaves::fail;
 use crate::leaves::record::VerdictRecord;
@@ -217,7 +218,7 @@ impl KeyMotionSpo {
         let params = probe_params(&th, &m.config.tilt_slide, h, f_n);
         let det = KeyMotionProbe::new(&m.strategies, &probe, &params, observed, window_s)
             .map_err(|e| e.to_string())?;
-        restart_impedance(&mut m.controller, target, f_n / rate)?;
+        restart_impedance(&mut m.controller, target, f_n / rate, RampProfile::MinJerk)?;
         // Compliant while probing, so that the hands follow the object (eq. 16), with the
         // probes' gains (`leaves::context::probe_impedance`), as tilt_slide_spo and
         // leaving_floor_spo do.
@@ -281,10 +282,13 @@ impl KeyMotionSpo {
         if both_settled(&m.controller) && run.limit_reached_s.is_none() {
             run.limit_reached_s = Some(now);
         }
-        let hands = m.controller.state().hand_pose;
+        let st = m.controller.state();
+        let hands = st.hand_pose;
+        let torque = 0.5 * (st.hand_wrench[0].torque + st.hand_wrench[1].torque);
+        let grip = torque / m.config.grip_rot_stiffness_nm_rad;
         let mut v = run
             .det
-            .update(now, &hands)
+            .update(now, &hands, &grip)
             .map_err(|e| e.to_string())?
             .cloned();
         let timed_out = run.limit_reached_s.is_some_and(|t| now - t >= hold_s);
@@ -330,7 +334,12 @@ impl KeyMotionSpo {
             ),
         );
         // Hold the hands where they are commanded now, restart impedance there, unload.
-        restart_impedance(&mut m.controller, Wrench::default(), UNLOAD_RAMP_S)?;
+        restart_impedance(
+            &mut m.controller,
+            Wrench::default(),
+            UNLOAD_RAMP_S,
+            RampProfile::MinJerk,
+        )?;
         run.unloading = true;
         let motion: Vec<Value> = v.motion.displacement.map(Value::Float).to_vec();
         ctx.write(&self.verdict_out, Rc::from(v.verdict.as_str()))

@@ -57,17 +57,18 @@ impl KeyMotionProbe {
         })
     }
 
-    /// Feeds the hands' poses at `t_s`; returns the verdict once there is one (it then never
-    /// changes).
+    /// Feeds the hands' poses and the grip's turn (see [`HandMotionEstimate::update`]) at
+    /// `t_s`; returns the verdict once there is one (it then never changes).
     pub fn update(
         &mut self,
         t_s: f64,
         hands: &HandPair,
+        grip_rad: &nalgebra::Vector3<f64>,
     ) -> Result<Option<&KeyMotionVerdict>, SpoError> {
         if self.verdict.is_some() {
             return Ok(self.verdict.as_ref());
         }
-        let motion = self.estimate.update(t_s, hands)?;
+        let motion = self.estimate.update(t_s, hands, grip_rad)?;
         self.last = Some((t_s, motion));
         let (rate, disp) = motion.measured(&self.observed);
         if let Some(m) = self.matcher.verdict(&rate, &disp) {

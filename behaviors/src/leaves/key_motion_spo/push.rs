@@ -3,7 +3,7 @@
 
 use nalgebra::{Point3, Vector3};
 
-use crate::control::controller::Controller;
+use crate::control::controller::{Controller, RampProfile};
 use crate::leaves::context::{MissionContext, ThresholdError};
 use crate::robot_io::{Side, Wrench};
 
@@ -52,16 +52,17 @@ pub(crate) fn both_hands_limit_n(
 }
 
 /// Takes any impedance offset into the hands' reference (no jump), restarts impedance from a
-/// zero offset, and ramps both hands' target to `target` over `ramp_s`.
+/// zero offset, and ramps both hands' target to `target` over `ramp_s` along `profile`.
 pub(crate) fn restart_impedance(
     c: &mut Controller,
     target: Wrench,
     ramp_s: f64,
+    profile: RampProfile,
 ) -> Result<(), String> {
     c.hold();
     for s in Side::BOTH {
         c.set_impedance(s, true).map_err(|e| e.to_string())?;
-        c.set_target_force(s, target, ramp_s)
+        c.set_target_force_along(s, target, ramp_s, profile)
             .map_err(|e| e.to_string())?;
     }
     Ok(())
