@@ -80,14 +80,22 @@ fn check_tipped(file: &str, strategy: &str, tip: &str) {
 /// tipped at least 1.7 mrad at the verdict, a tilt in progress, not a guess.
 const TILT_EARLY_S: f64 = 0.03;
 
-/// A liftable object: lifted, with the floor letting go within 0.2 s before the verdict.
-fn check_lifted(object: &str) {
+/// A liftable object's decision: lifted, with the floor letting go within 0.2 s before the
+/// verdict; returns the summary and the verdict's entry.
+fn decided_lifted(object: &str) -> (Value, Value) {
     let j = decide(object);
-    let lf = probe(&j, "leaving_floor");
+    let lf = probe(&j, "leaving_floor").clone();
     assert_eq!(lf["verdict"], "lifted", "{object}: {lf}");
     assert_eq!(j["strategy"], "lift", "{object}");
-    let l = latency(lf);
+    let l = latency(&lf);
     assert!((0.0..=0.2).contains(&l), "{object}: lift latency {l} s");
+    (j, lf)
+}
+
+/// A liftable object: lifted as [`decided_lifted`], at its weight.
+fn check_lifted(object: &str) {
+    let (_, lf) = decided_lifted(object);
+    let lf = &lf;
     // The saturation is the weight share: the object's weight over both hands.
     let sat = value(lf, "saturation_left_n") + value(lf, "saturation_right_n");
     let mass = mass_kg(object);
@@ -198,11 +206,5 @@ fn a_lift_at_the_end_of_the_ramp_is_detected() {
 fn a_light_box_on_casters_that_the_grasp_already_carries_is_lifted() {
     // 1 kg: the grasp's own preload carries much of its weight, so the reaction, taken from
     // the wrist reading at the probe start, never follows the command; the hands rise freely.
-    let object = "tests/objects/lift_light_on_casters.yaml";
-    let j = decide(object);
-    let lf = probe(&j, "leaving_floor");
-    assert_eq!(lf["verdict"], "lifted", "{object}: {lf}");
-    assert_eq!(j["strategy"], "lift", "{object}");
-    let l = latency(lf);
-    assert!((0.0..=0.2).contains(&l), "{object}: lift latency {l} s");
+    decided_lifted("tests/objects/lift_light_on_casters.yaml");
 }

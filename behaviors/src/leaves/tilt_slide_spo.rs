@@ -20,7 +20,8 @@ use crate::leaves::context::MissionContext;
 use crate::leaves::fail;
 use crate::leaves::geometry::hand_pitch_rad;
 use crate::leaves::key_motion_spo::{
-    both_hands_limit_n, both_settled, grasp_height_m, restart_impedance, unload_on_halt,
+    both_hands_limit_n, both_settled, grasp_height_m, restart_impedance, unload_after_verdict,
+    unload_on_halt,
 };
 use crate::leaves::record::VerdictRecord;
 use crate::robot_io::Wrench;
@@ -264,14 +265,7 @@ impl TiltSlideSpo {
                 ("rate_window_s".into(), m.config.tilt_slide.window_s),
             ],
         });
-        // Hold the hands where they are commanded now (offset included), restart impedance
-        // from a zero offset on that reference, and take the push off.
-        restart_impedance(
-            &mut m.controller,
-            Wrench::default(),
-            UNLOAD_RAMP_S,
-            RampProfile::MinJerk,
-        )?;
+        unload_after_verdict(&mut m.controller, UNLOAD_RAMP_S)?;
         run.unloading = true;
         ctx.write(&self.verdict_out, Rc::from(v.verdict.as_str()))
             .map_err(|e| e.to_string())?;

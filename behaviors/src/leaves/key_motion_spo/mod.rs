@@ -55,7 +55,7 @@ use crate::control::controller::RampProfile;
 use crate::leaves::context::MissionContext;
 use crate::leaves::fail;
 use crate::leaves::record::VerdictRecord;
-use crate::robot_io::{Side, Wrench};
+use crate::robot_io::Side;
 use crate::strategy::key_motion::COMPONENT_NAMES;
 
 pub mod hand_motion;
@@ -67,7 +67,8 @@ pub use hand_motion::{
 };
 pub use probe::{KeyMotionProbe, KeyMotionVerdict, probe_params};
 pub(crate) use push::{
-    both_hands_limit_n, both_settled, grasp_height_m, restart_impedance, unload_on_halt,
+    both_hands_limit_n, both_settled, grasp_height_m, restart_impedance, unload_after_verdict,
+    unload_on_halt,
 };
 pub use push::{hand_target_force, is_lift_direction};
 
@@ -333,13 +334,7 @@ impl KeyMotionSpo {
                 format_vec(&v.motion.displacement)
             ),
         );
-        // Hold the hands where they are commanded now, restart impedance there, unload.
-        restart_impedance(
-            &mut m.controller,
-            Wrench::default(),
-            UNLOAD_RAMP_S,
-            RampProfile::MinJerk,
-        )?;
+        unload_after_verdict(&mut m.controller, UNLOAD_RAMP_S)?;
         run.unloading = true;
         let motion: Vec<Value> = v.motion.displacement.map(Value::Float).to_vec();
         ctx.write(&self.verdict_out, Rc::from(v.verdict.as_str()))

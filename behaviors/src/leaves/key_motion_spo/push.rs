@@ -68,6 +68,13 @@ pub(crate) fn restart_impedance(
     Ok(())
 }
 
+/// After a verdict: holds the hands where they are commanded now (offset included), restarts
+/// impedance from a zero offset there, and takes the push off along a minimum-jerk ramp of
+/// `ramp_s`.
+pub(crate) fn unload_after_verdict(c: &mut Controller, ramp_s: f64) -> Result<(), String> {
+    restart_impedance(c, Wrench::default(), ramp_s, RampProfile::MinJerk)
+}
+
 /// As [`restart_impedance`] to a zero target, ignoring refusals (the leaf is being halted).
 pub(crate) fn unload_on_halt(c: &mut Controller, ramp_s: f64) {
     c.hold();
