@@ -17,33 +17,13 @@ fn far(object: &str) -> String {
     format!("tests/objects/{object}_far.yaml")
 }
 
-/// The object's starting x, m (its kinematic pose).
-fn start_x(object: &str) -> f64 {
-    let text = std::fs::read_to_string(common::root().join(far(object))).expect("object file");
-    let doc: serde_yaml::Value = serde_yaml::from_str(&text).expect("yaml");
-    doc["kinematic"]["pose"]["xyz"][0].as_f64().expect("pose x")
-}
-
+/// The far object carried to a goal 1.1 m beyond its start: at least 1.0 m, within 0.05 m.
 fn carried_to_goal(object: &str, strategy: &str) -> Value {
-    let goal_x = ((start_x(object) + 1.1) * 1000.0).round() / 1000.0;
-    let goal = format!("{goal_x:.3},0");
-    let s = common::bt_run_summary(&[
-        "trees/carry.yaml",
-        "--object",
-        object,
-        "--goal",
-        &goal,
-        "--json",
-    ]);
-    assert_eq!(s["strategy"], strategy, "{object}: {s}");
-    assert_eq!(s["status"], "success", "{object}: {s}");
-    assert_eq!(s["fell"], false, "{object}: {s}");
-    assert_eq!(s["goal_m"][0].as_f64(), Some(goal_x), "{s}");
+    let s = common::carried_to_goal(&far(object), 1.1, strategy);
     let err = s["goal_error_m"].as_f64().expect("goal_error_m");
     assert!(err <= 0.05, "{object}: {err} m from the goal: {s}");
     let dx = s["object_displacement_m"][0].as_f64().unwrap();
     assert!(dx >= 1.0, "{object}: carried {dx} m: {s}");
-    assert!(s["steps"].as_u64().unwrap() > 0, "{object}: no step: {s}");
     s
 }
 

@@ -27,29 +27,8 @@ fn tolerance_m() -> f64 {
         .expect("until_goal tolerance_m")
 }
 
-/// The catalog object's starting x, m (its kinematic pose).
-fn start_x(object: &str) -> f64 {
-    let path = common::root().join(format!("objects/{object}.yaml"));
-    let text = std::fs::read_to_string(path).expect("object file");
-    let doc: serde_yaml::Value = serde_yaml::from_str(&text).expect("yaml");
-    doc["kinematic"]["pose"]["xyz"][0].as_f64().expect("pose x")
-}
-
 fn pivoted_to_goal(object: &str) -> Value {
-    let goal_x = ((start_x(object) + AHEAD_M) * 1000.0).round() / 1000.0;
-    let goal = format!("{goal_x:.3},0");
-    let s = common::bt_run_summary(&[
-        "trees/carry.yaml",
-        "--object",
-        object,
-        "--goal",
-        &goal,
-        "--json",
-    ]);
-    assert_eq!(s["strategy"], "pivot", "{object}: {s}");
-    assert_eq!(s["status"], "success", "{object}: {s}");
-    assert_eq!(s["fell"], false, "{object}: {s}");
-    assert_eq!(s["goal_m"][0].as_f64(), Some(goal_x), "{s}");
+    let s = common::carried_to_goal(&format!("objects/{object}.yaml"), AHEAD_M, "pivot");
     let tol = tolerance_m();
     let err = s["goal_error_m"].as_f64().expect("goal_error_m");
     assert!(
@@ -58,7 +37,6 @@ fn pivoted_to_goal(object: &str) -> Value {
     );
     let dx = s["object_displacement_m"][0].as_f64().unwrap();
     assert!(dx >= AHEAD_M - tol, "{object}: pivoted {dx} m: {s}");
-    assert!(s["steps"].as_u64().unwrap() > 0, "{object}: no step: {s}");
     s
 }
 

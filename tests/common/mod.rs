@@ -38,3 +38,33 @@ pub fn summary(o: &Output) -> Value {
 pub fn bt_run_summary<S: AsRef<OsStr>>(args: &[S]) -> Value {
     summary(&bt_run(args))
 }
+
+/// An object file's starting x, m (its kinematic pose), `path` relative to the workspace root.
+pub fn start_x_m(path: &str) -> f64 {
+    let text = std::fs::read_to_string(root().join(path)).expect("object file");
+    let doc: serde_yaml::Value = serde_yaml::from_str(&text).expect("yaml");
+    doc["kinematic"]["pose"]["xyz"][0].as_f64().expect("pose x")
+}
+
+/// Runs `trees/carry.yaml` on the object file `path` with a goal `ahead_m` beyond its start
+/// (rounded to the millimetre), and checks what every carry to a goal must show: the
+/// `strategy` decided, success, no fall, the goal reported, and steps taken. Returns the
+/// summary.
+pub fn carried_to_goal(path: &str, ahead_m: f64, strategy: &str) -> Value {
+    let goal_x = ((start_x_m(path) + ahead_m) * 1000.0).round() / 1000.0;
+    let goal = format!("{goal_x:.3},0");
+    let s = bt_run_summary(&[
+        "trees/carry.yaml",
+        "--object",
+        path,
+        "--goal",
+        &goal,
+        "--json",
+    ]);
+    assert_eq!(s["strategy"], strategy, "{path}: {s}");
+    assert_eq!(s["status"], "success", "{path}: {s}");
+    assert_eq!(s["fell"], false, "{path}: {s}");
+    assert_eq!(s["goal_m"][0].as_f64(), Some(goal_x), "{s}");
+    assert!(s["steps"].as_u64().unwrap() > 0, "{path}: no step: {s}");
+    s
+}

@@ -196,6 +196,15 @@ impl std::fmt::Display for ThresholdError {
 impl std::error::Error for ThresholdError {}
 
 impl MissionContext {
+    /// The grip's rotational deflection, rad, about the world's x, y, z (roll, pitch, yaw for
+    /// small angles): the mean of both hands' measured torques about their grasp points over
+    /// [`MissionConfig::grip_rot_stiffness_nm_rad`]. A held object turns this much further than
+    /// the hands do (issue 12: the probes add it to the hands' own turn).
+    pub fn grip_turn_rad(&self) -> Vector3<f64> {
+        let w = &self.controller.state().hand_wrench;
+        0.5 * (w[0].torque + w[1].torque) / self.config.grip_rot_stiffness_nm_rad
+    }
+
     /// A context for one mission. Fails if the force cap is not positive and finite.
     pub fn new(
         controller: Controller,

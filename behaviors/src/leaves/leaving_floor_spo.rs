@@ -86,18 +86,12 @@ struct Run {
     /// Mean hand pitch at the start, rad, and each hand's height, m (the tip observation).
     pitch0_rad: f64,
     z0_m: [f64; 2],
-    /// Mean hand torque at the start (world), N·m.
-    torque0_nm: Vector3<f64>,
+    /// The grip's turn at the start (`MissionContext::grip_turn_rad`), rad.
+    grip0_rad: Vector3<f64>,
     /// The object's bottom corners from the grasp midpoint at the start.
     clearance: Option<FloorClearance>,
     /// The hands' y separation at the start, m (the object's roll from their rises).
     span_y_m: f64,
-}
-
-/// Mean of both hands' measured torques, world, N·m (robot_io sign: on the hand).
-fn mean_torque_nm(m: &MissionContext) -> Vector3<f64> {
-    let w = &m.controller.state().hand_wrench;
-    0.5 * (w[0].torque + w[1].torque)
 }
 
 /// Mean measured hand pitch (as [`hand_pitch_rad`]), rad, and each hand's height, m.
@@ -125,11 +119,15 @@ fn lowest_rise_m(m: &MissionContext, run: &Run, meas: [f64; 2]) -> f64 {
         z[0] - run.z0_m[0] - meas[0] / k_lin,
         z[1] - run.z0_m[1] - meas[1] / k_lin,
     ];
-    let torque = mean_torque_nm(m);
-    let obj_pitch = (pitch - run.pitch0_rad)
-        + (torque.y - run.torque0_nm.y) / m.config.grip_rot_stiffness_nm_rad;
+    let obj_pitch = object_pitch_rad(m, run, pitch);
     let roll = (dz[0] - dz[1]) / run.span_y_m.max(1e-3);
     clearance.lowest_rise_m(0.5 * (dz[0] + dz[1]), obj_pitch, roll)
+}
+
+/// The object's forward turn since the probe start, rad: the hands' mean pitch `pitch_rad`
+/// (as [`hands_pitch_and_z`]) turned on from the start plus the grip's deflection.
+fn object_pitch_rad(m: &MissionContext, run: &Run, pitch_rad: f64) -> f64 {
+    (pitch_rad - run.pitch0_rad) + (m.grip_turn_rad().y - run.grip0_rad.y)
 }
 
 impl LeavingFloorSpo {
@@ -198,7 +196,7 @@ impl LeavingFloorSpo {
         let w = m.hand_force_mean.mean();
         let tare_n = [w[0].z, w[1].z];
         let (pitch0_rad, z0_m, _) = hands_pitch_and_z(m);
-        let torque0_nm = mean_torque_nm(m);
+        let grip0_rad = m.grip_turn_rad();
         let hands = &m.controller.state().hand_pose;
         let (hl, hr) = (hands[0].translation.vector, hands[1].translation.vector);
         let pose = *m.object.pose();
@@ -237,7 +235,7 @@ impl LeavingFloorSpo {
             tare_n,
             pitch0_rad,
             z0_m,
-            torque0_nm,
+            grip0_rad,
             clearance,
             span_y_m,
         });
@@ -276,12 +274,10 @@ impl LeavingFloorSpo {
         };
         let sat = 0.5 * (v.measured_n[0] + v.measured_n[1]);
         let (pitch, z, span) = hands_pitch_and_z(m);
-        let torque = mean_torque_nm(m);
-        let k_grip = m.config.grip_rot_stiffness_nm_rad;
         // The object turns with the hand plus the grip's deflection under the hands' torque.
-        let tip_pitch_rad = (pitch - run.pitch0_rad) + (torque.y - run.torque0_nm.y) / k_grip;
+        let tip_pitch_rad = object_pitch_rad(m, run, pitch);
         let roll_dz_m = (z[0] - run.z0_m[0]) - (z[1] - run.z0_m[1]);
-        let roll_rad = roll_dz_m / span.max(1e-3) + (torque.x - run.torque0_nm.x) / k_grip;
+        let roll_rad = roll_dz_m / span.max(1e-3) + (m.grip_turn_rad().x - run.grip0_rad.x);
         let tip = tip_observation(tip_pitch_rad, roll_rad);
         if tip != "none" {
             m.record.note(

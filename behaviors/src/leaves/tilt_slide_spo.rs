@@ -72,11 +72,9 @@ fn hands_signal(m: &MissionContext) -> (f64, f64) {
     let st = m.controller.state();
     let p = &st.hand_pose;
     let c = &m.config.hand_convention.hand_in_contact;
-    let tau_y = 0.5 * (st.hand_wrench[0].torque.y + st.hand_wrench[1].torque.y);
     (
         0.5 * (p[0].translation.x + p[1].translation.x),
-        0.5 * (hand_pitch_rad(&p[0], &c[0]) + hand_pitch_rad(&p[1], &c[1]))
-            + tau_y / m.config.grip_rot_stiffness_nm_rad,
+        0.5 * (hand_pitch_rad(&p[0], &c[0]) + hand_pitch_rad(&p[1], &c[1])) + m.grip_turn_rad().y,
     )
 }
 

@@ -283,10 +283,8 @@ impl KeyMotionSpo {
         if both_settled(&m.controller) && run.limit_reached_s.is_none() {
             run.limit_reached_s = Some(now);
         }
-        let st = m.controller.state();
-        let hands = st.hand_pose;
-        let torque = 0.5 * (st.hand_wrench[0].torque + st.hand_wrench[1].torque);
-        let grip = torque / m.config.grip_rot_stiffness_nm_rad;
+        let hands = m.controller.state().hand_pose;
+        let grip = m.grip_turn_rad();
         let mut v = run
             .det
             .update(now, &hands, &grip)
