@@ -5,15 +5,19 @@ Each object goes to a goal AHEAD metres (default 1.1) beyond its start along +x 
 or PIVOT_AHEAD (default 0.6, the issue asks at least 0.5 m) for pivoted objects, with
 `bt-run trees/carry.yaml --object NAME --goal X,0 --json`, built in release first. Columns: the
 decided strategy, the ground-truth distance carried and goal error, footsteps, simulated and wall
-time, and wall time per metre. Run from the repository root:
+time, and wall time per metre. `--further M` moves every object M metres further from the robot
+(+x; the catalog file copied to a temporary folder with its pose moved), so the mission walks to
+the probing stance first (issue 13 asks 1.0). Run from the repository root:
 
-    python3 scripts/carry_catalog.py [--ahead 1.1] [--pivot-ahead 0.6] [OBJECT ...]
+    python3 scripts/carry_catalog.py [--ahead 1.1] [--pivot-ahead 0.6] [--further 1.0] [OBJECT ...]
 """
 import argparse
 import json
 import pathlib
+import re
 import subprocess
 import sys
+import tempfile
 
 PAPER_OBJECTS = [
     "garbage_box", "small_cardboard_box",                      # lift
@@ -23,29 +27,45 @@ PAPER_OBJECTS = [
 PIVOTED = {"bookshelf", "cupboard", "pc_case", "speaker_cabinet"}
 
 
-def start_x(root, name):
-    for line in (root / "objects" / f"{name}.yaml").read_text().splitlines():
-        s = line.strip()
-        if s.startswith("pose:") and "xyz:" in s:
-            return float(s.split("xyz:")[1].split("[")[1].split(",")[0])
-    raise SystemExit(f"{name}: no kinematic pose line")
+POSE_X = re.compile(r"(pose: \{ xyz: \[)([-0-9.]+)")
+
+
+def start_x(path):
+    m = POSE_X.search(path.read_text())
+    if not m:
+        raise SystemExit(f"{path}: no kinematic pose line")
+    return float(m.group(2))
+
+
+def moved(root, name, further, folder):
+    """The catalog object's file, or a copy in `folder` with its pose `further` m along +x."""
+    src = root / "objects" / f"{name}.yaml"
+    if further == 0:
+        return src
+    text = POSE_X.sub(lambda m: f"{m.group(1)}{float(m.group(2)) + further:.3f}", src.read_text(), count=1)
+    dst = pathlib.Path(folder) / f"{name}.yaml"
+    dst.write_text(text)
+    return dst
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--ahead", type=float, default=1.1)
     ap.add_argument("--pivot-ahead", type=float, default=0.6)
+    ap.add_argument("--further", type=float, default=0.0)
     ap.add_argument("objects", nargs="*", default=PAPER_OBJECTS)
     a = ap.parse_args()
     root = pathlib.Path(__file__).resolve().parent.parent
     subprocess.run(["cargo", "build", "--release", "--bin", "bt-run"], cwd=root, check=True)
     exe = root / "target" / "release" / "bt-run"
+    folder = tempfile.mkdtemp(prefix="haul-carry-catalog-")
     print("| object | strategy | carried, m | goal error, m | steps | sim time, s | wall time, s | wall s per m | result |")
     print("|---|---|---|---|---|---|---|---|---|")
     for name in a.objects:
         ahead = a.pivot_ahead if name in PIVOTED else a.ahead
-        goal = start_x(root, name) + ahead
-        out = subprocess.run([str(exe), "trees/carry.yaml", "--object", name, "--goal", f"{goal},0", "--json"],
+        path = moved(root, name, a.further, folder)
+        goal = round(start_x(path) + ahead, 3)
+        out = subprocess.run([str(exe), "trees/carry.yaml", "--object", str(path), "--goal", f"{goal},0", "--json"],
                              cwd=root, capture_output=True, text=True)
         try:
             s = json.loads(out.stdout.strip().splitlines()[-1])

@@ -54,3 +54,20 @@ fn objects_one_metre_further_are_approached_and_decided_as_the_catalog_ones() {
         assert_eq!(s["fell"], false, "{object}: {s}");
     }
 }
+
+#[test]
+fn the_cupboard_one_metre_further_is_regrasped_and_pivoted_as_at_the_stance() {
+    // After the approach the reach's corrections used to push: the hands sat 0.5 and 1.3 mm off
+    // their grasp poses, three corrections moved neither hand (the IK turned the waist 12 mrad),
+    // the third turned the cupboard 10 mrad, and the re-grasp at the high pair after the probes
+    // missed with the right hand (`grasp: grippers report holding [true, false]`). Pivoted at
+    // arm's reach it must move as the catalog cupboard does (issue 4: past 0.10 m).
+    let file = far("cupboard");
+    let s = common::bt_run_summary(&["trees/carry.yaml", "--object", &file, "--json"]);
+    assert_eq!(s["strategy"], "pivot", "{s}");
+    assert_eq!(s["status"], "success", "{s}");
+    assert_eq!(s["fell"], false, "{s}");
+    assert_eq!(s["steps"], 6, "{s}");
+    let dx = s["object_displacement_m"][0].as_f64().unwrap();
+    assert!(dx >= 0.10, "pivoted {dx} m: {s}");
+}

@@ -36,8 +36,17 @@ const REACH_TOLERANCE_M: f64 = 0.001;
 /// ... in at most this many corrections...
 const REACH_CORRECTIONS: u8 = 3;
 
-/// ... each a move of this long, s, measured this long after the move ends, s.
+/// ... each a move of this long, s, measured this long after the move ends, s...
 const REACH_CORRECTION_S: (f64, f64) = (0.3, 0.2);
+
+/// ... and a correction must bring the larger hand error down to at most this fraction of what
+/// it was, or the corrections end there. A servo's sag is taken up by the first correction (the
+/// hand follows its command); an error the hand does not follow is not the servos'. Measured on
+/// the cupboard after a 1 m approach: the hands sat 0.5 and 1.3 mm off, three corrections moved
+/// neither hand (the whole-body IK turned the waist 12 mrad instead), and the third pressed the
+/// right palm into the side face and turned the cupboard 10 mrad, so its re-grasp after the
+/// probes missed. Half: a correction that follows removes nearly all of the error.
+const REACH_CONVERGENCE: f64 = 0.5;
 
 /// `reach`: both hands to the pre-grasp then the grasp pose of a grasp pair.
 ///
@@ -46,8 +55,8 @@ const REACH_CORRECTION_S: (f64, f64) = (0.3, 0.2);
 /// whole upper body, from the servos' compliance), so one palm pressed its face with 40 N and
 /// the other stayed 13 mm out, beyond the gripper's 1 cm capture. So once at the grasp pose the
 /// leaf measures the hands (encoders and IMU, [`crate::model::BaseEstimator`]) and moves each
-/// command by its error, until every hand is within 1 mm of its grasp pose (at most three
-/// times).
+/// command by its error, until every hand is within 1 mm of its grasp pose (at most three times,
+/// and only while each correction halves the larger error, [`REACH_CONVERGENCE`]).
 pub struct Reach {
     pair: In<Rc<str>>,
     move_s: In<f64>,
@@ -58,6 +67,8 @@ pub struct Reach {
     /// The grasp poses, and the commands that correct for the servos' error.
     grasp: Option<(HandPair, HandPair)>,
     corrections: u8,
+    /// The larger hand error before the last correction, m.
+    last_error_m: Option<f64>,
     settled_since_s: Option<f64>,
 }
 
@@ -94,6 +105,7 @@ impl Reach {
             phase: 0,
             grasp: None,
             corrections: 0,
+            last_error_m: None,
             settled_since_s: None,
         }))
     }
@@ -167,11 +179,14 @@ impl Leaf<MissionContext> for Reach {
                     measured[i].translation.vector - goal[i].translation.vector
                 }
             });
-            if error.iter().all(|e| e.norm() <= REACH_TOLERANCE_M)
-                || self.corrections >= REACH_CORRECTIONS
-            {
+            let worst_m = error[0].norm().max(error[1].norm());
+            let stalled = self
+                .last_error_m
+                .is_some_and(|before| worst_m > REACH_CONVERGENCE * before);
+            if worst_m <= REACH_TOLERANCE_M || self.corrections >= REACH_CORRECTIONS || stalled {
                 return Status::Success;
             }
+            self.last_error_m = Some(worst_m);
             for (cmd, e) in command.iter_mut().zip(error) {
                 cmd.translation.vector -= e;
             }
@@ -202,6 +217,7 @@ impl Leaf<MissionContext> for Reach {
         }
         self.grasp = Some((grasp, grasp));
         self.corrections = 0;
+        self.last_error_m = None;
         self.settled_since_s = None;
         self.phase = 2;
         Status::Running
