@@ -6,7 +6,7 @@ name: drawer
 description: "Drawer unit on casters (paper Fig. 16 (4)-(6): pushed)"
 expected_strategy: push   # m g = 259.0 N > 40 N, not liftable (eq. (21)); slides first at every grasp
 kinematic:
-  pose: { xyz: [0.580, 0.0, 0.0], rpy: [0, 0, 0] }   # near face 0.28 m ahead of the ankles
+  pose: { xyz: [1.580, 0.0, 0.0], rpy: [0, 0, 0] }   # near face 1.28 m ahead: 1.0 m beyond the probing stance
   boxes:
     - { size: [0.6, 0.39, 0.75], center: [0, 0, 0.3750] }
   grasp_points:                 # on the side faces, 0.06 m behind the near face

@@ -4,7 +4,7 @@ name: garbage_box
 description: "Garbage box, tall and light: 1.0 kg, 5 N per hand as in paper Fig. 10 (Fig. 16 (1)-(3): lifted)"
 expected_strategy: lift   # m g = 9.8 N < 2 f_z,th = 40 N (eq. (21)): margin 30.2 N
 kinematic:
-  pose: { xyz: [0.405, 0.0, 0.0], rpy: [0, 0, 0] }   # near face 0.28 m ahead of the ankles
+  pose: { xyz: [1.405, 0.0, 0.0], rpy: [0, 0, 0] }   # near face 1.28 m ahead: 1.0 m beyond the probing stance
   boxes:
     - { size: [0.25, 0.31, 0.75], center: [0, 0, 0.3750] }
   grasp_points:                 # on the side faces, 0.06 m behind the near face

@@ -4,8 +4,12 @@
 Run from the repository root: `python3 objects/generate_catalog.py`. Every number in the YAML
 comes from the table below; the comments are computed, so they cannot drift from the values.
 
-Statics (paper eqs. 13, 14, 21), robot_io frames: x forward from the robot, z up, the object's
-near face 0.28 m ahead of the ankles. Hands grasp the side faces 0.06 m behind the near face.
+Where: every object stands 1.0 m beyond the probing stance (its near face 1.28 m ahead of the
+ankles of a robot at the origin), so every mission first walks to the probing stance (issue 13:
+`walk_to: {frame: near_face, x_m: -0.28}`, the near face 0.28 m ahead of the feet's middle).
+
+Statics (paper eqs. 13, 14, 21), robot_io frames: x forward from the robot, z up. Hands grasp
+the side faces 0.06 m behind the near face.
 - Lifted iff m g < 2 f_z,th (eq. 21; f_z,th = 20 N per hand, the paper's cap).
 - Pushed forward at height h with f_hz = 0, the object tilts about its far bottom edge at
   f_x = c m g / h (eq. 13; c = half depth + CoM offset, the CoM's distance behind that edge)
@@ -20,7 +24,8 @@ near face 0.28 m ahead of the ankles. Hands grasp the side faces 0.06 m behind t
 import os
 
 G = 9.81  # the sim's gravity, m/s^2
-NEAR_FACE_X = 0.28
+NEAR_FACE_X = 0.28  # the probing stance: near face this far ahead of the feet's middle, m
+APPROACH_M = 1.0  # how much further than the probing stance every object starts, m
 BEHIND_FACE = 0.06
 FZ_TH = 20.0
 
@@ -82,14 +87,14 @@ def render(name, desc, expected, size, grasps, mass, mu, casters):
         assert {"tilt": "pivot", "slide": "push"}[firsts[0]] == expected, name
         assert min(c * mg / h for _, h in grasps) < 50.0 or firsts[0] == "slide", name
         assert mu * mg < 50.0 or firsts[0] == "tilt", name
-    x0 = NEAR_FACE_X + d / 2
+    x0 = NEAR_FACE_X + APPROACH_M + d / 2
     gx = -d / 2 + BEHIND_FACE
     lines += [
         f"name: {name}",
         f'description: "{desc}"',
         f"expected_strategy: {expected}   # {why}",
         "kinematic:",
-        f"  pose: {{ xyz: [{x0:.3f}, 0.0, 0.0], rpy: [0, 0, 0] }}   # near face {NEAR_FACE_X} m ahead of the ankles",
+        f"  pose: {{ xyz: [{x0:.3f}, 0.0, 0.0], rpy: [0, 0, 0] }}   # near face {NEAR_FACE_X + APPROACH_M:.2f} m ahead: {APPROACH_M} m beyond the probing stance",
         "  boxes:",
         f"    - {{ size: [{d}, {w}, {hgt}], center: [0, 0, {hgt / 2:.4f}] }}",
         f"  grasp_points:                 # on the side faces, {BEHIND_FACE} m behind the near face",

@@ -6,7 +6,7 @@ name: panel
 description: "Framed plywood partition panel: tall, thin, 8 kg (tumbled by trees/tumble.yaml)"
 expected_strategy: pivot   # m g = 78.5 N > 40 N, not liftable (eq. (21)); tilts first at every grasp
 kinematic:
-  pose: { xyz: [0.320, 0.0, 0.0], rpy: [0, 0, 0] }   # near face 0.28 m ahead of the ankles
+  pose: { xyz: [1.320, 0.0, 0.0], rpy: [0, 0, 0] }   # near face 1.28 m ahead: 1.0 m beyond the probing stance
   boxes:
     - { size: [0.08, 0.4, 1.1], center: [0, 0, 0.5500] }
   grasp_points:                 # on the side faces, 0.06 m behind the near face

@@ -6,7 +6,7 @@ name: paper_carton
 description: "Stack of three paper cartons on a smooth floor"
 expected_strategy: push   # m g = 122.6 N > 40 N, not liftable (eq. (21)); slides first at every grasp
 kinematic:
-  pose: { xyz: [0.495, 0.0, 0.0], rpy: [0, 0, 0] }   # near face 0.28 m ahead of the ankles
+  pose: { xyz: [1.495, 0.0, 0.0], rpy: [0, 0, 0] }   # near face 1.28 m ahead: 1.0 m beyond the probing stance
   boxes:
     - { size: [0.43, 0.29, 0.72], center: [0, 0, 0.3600] }
   grasp_points:                 # on the side faces, 0.06 m behind the near face

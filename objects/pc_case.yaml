@@ -5,7 +5,7 @@ name: pc_case
 description: "Tower PC case on carpet"
 expected_strategy: pivot   # m g = 88.3 N > 40 N, not liftable (eq. (21)); tilts first at every grasp
 kinematic:
-  pose: { xyz: [0.505, 0.0, 0.0], rpy: [0, 0, 0] }   # near face 0.28 m ahead of the ankles
+  pose: { xyz: [1.505, 0.0, 0.0], rpy: [0, 0, 0] }   # near face 1.28 m ahead: 1.0 m beyond the probing stance
   boxes:
     - { size: [0.45, 0.25, 0.72], center: [0, 0, 0.3600] }
   grasp_points:                 # on the side faces, 0.06 m behind the near face

@@ -4,7 +4,7 @@ name: small_cardboard_box
 description: "Light cardboard box (1.2 kg), narrow and tall"
 expected_strategy: lift   # m g = 11.8 N < 2 f_z,th = 40 N (eq. (21)): margin 28.2 N
 kinematic:
-  pose: { xyz: [0.430, 0.0, 0.0], rpy: [0, 0, 0] }   # near face 0.28 m ahead of the ankles
+  pose: { xyz: [1.430, 0.0, 0.0], rpy: [0, 0, 0] }   # near face 1.28 m ahead: 1.0 m beyond the probing stance
   boxes:
     - { size: [0.3, 0.3, 0.72], center: [0, 0, 0.3600] }
   grasp_points:                 # on the side faces, 0.06 m behind the near face

@@ -6,7 +6,7 @@ name: speaker_cabinet
 description: "Floor-standing speaker cabinet on rubber feet"
 expected_strategy: pivot   # m g = 137.3 N > 40 N, not liftable (eq. (21)); tilts first at every grasp
 kinematic:
-  pose: { xyz: [0.430, 0.0, 0.0], rpy: [0, 0, 0] }   # near face 0.28 m ahead of the ankles
+  pose: { xyz: [1.430, 0.0, 0.0], rpy: [0, 0, 0] }   # near face 1.28 m ahead: 1.0 m beyond the probing stance
   boxes:
     - { size: [0.3, 0.25, 0.9], center: [0, 0, 0.4500] }
   grasp_points:                 # on the side faces, 0.06 m behind the near face

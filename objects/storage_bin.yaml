@@ -5,7 +5,7 @@ name: storage_bin
 description: "Tall plastic storage bin on a smooth floor"
 expected_strategy: push   # m g = 98.1 N > 40 N, not liftable (eq. (21)); slides first at every grasp
 kinematic:
-  pose: { xyz: [0.530, 0.0, 0.0], rpy: [0, 0, 0] }   # near face 0.28 m ahead of the ankles
+  pose: { xyz: [1.530, 0.0, 0.0], rpy: [0, 0, 0] }   # near face 1.28 m ahead: 1.0 m beyond the probing stance
   boxes:
     - { size: [0.5, 0.35, 0.7], center: [0, 0, 0.3500] }
   grasp_points:                 # on the side faces, 0.06 m behind the near face

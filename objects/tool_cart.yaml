@@ -6,7 +6,7 @@ name: tool_cart
 description: "Two-shelf service cart on casters"
 expected_strategy: push   # m g = 176.6 N > 40 N, not liftable (eq. (21)); slides first at every grasp
 kinematic:
-  pose: { xyz: [0.505, 0.0, 0.0], rpy: [0, 0, 0] }   # near face 0.28 m ahead of the ankles
+  pose: { xyz: [1.505, 0.0, 0.0], rpy: [0, 0, 0] }   # near face 1.28 m ahead: 1.0 m beyond the probing stance
   boxes:
     - { size: [0.45, 0.4, 0.85], center: [0, 0, 0.4250] }
   grasp_points:                 # on the side faces, 0.06 m behind the near face

@@ -21,7 +21,7 @@ Examples:
   bt-run trees/carry.yaml --object drawer.yaml          # a catalog file name works too
   bt-run trees/carry.yaml --object tests/objects/tip_ahead.yaml   # ... and any object file
   bt-run trees/carry.yaml --object garbage_box --plot /tmp/figs
-  bt-run trees/carry.yaml --object drawer --goal 1.6,0      # carry it until its origin is at (1.6, 0)
+  bt-run trees/carry.yaml --object drawer --goal 2.6,0      # carry it 1 m on, until its origin is at (2.6, 0)
   bt-run trees/examples/walk.yaml --json                    # the robot alone walks 2 m and turns
   bt-run trees/decide.yaml --object pc_case --json      # decide only (probes), no execution
   bt-run trees/carry.yaml --object cupboard --replay /tmp/cupboard.html   # 3-D replay page

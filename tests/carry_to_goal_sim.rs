@@ -1,7 +1,7 @@
-//! Issue 13, "The catalog": catalog objects placed 1.0 m further than the probing stance
-//! (`tests/objects/*_far.yaml`, the catalog's files with the pose moved) are approached,
-//! decided as in the catalog, and carried to a goal 1.1 m beyond where they start, with steps:
-//! lift (carry while walking), push (walk behind the object pushing it).
+//! Issue 13, "The catalog": the catalog's objects stand 1.0 m beyond the probing stance
+//! (`objects/generate_catalog.py`); they are approached, decided, and carried to a goal 1.1 m
+//! beyond where they start, with steps: lift (carry while walking), push (walk behind the
+//! object pushing it).
 //! `scripts/carry_catalog.py` runs the whole catalog for the README's table.
 //!
 //! Tolerances are the issue's: at least 1.0 m carried, the object's frame origin within 0.05 m
@@ -12,9 +12,9 @@ mod common;
 
 use serde_json::Value;
 
-/// The test object's file (a catalog object 1.0 m further).
+/// The catalog object's file (1.0 m beyond the probing stance).
 fn far(object: &str) -> String {
-    format!("tests/objects/{object}_far.yaml")
+    format!("objects/{object}.yaml")
 }
 
 /// The far object carried to a goal 1.1 m beyond its start: at least 1.0 m, within 0.05 m.
@@ -39,7 +39,7 @@ fn the_drawer_is_pushed_over_a_metre_to_its_goal_walking_behind_it() {
 }
 
 #[test]
-fn objects_one_metre_further_are_approached_and_decided_as_the_catalog_ones() {
+fn catalog_objects_one_metre_beyond_the_stance_are_approached_and_decided() {
     // The approach is 1.0 m: five 0.2 m increments and the closing step.
     for (object, strategy) in [
         ("garbage_box", "lift"),
@@ -56,12 +56,12 @@ fn objects_one_metre_further_are_approached_and_decided_as_the_catalog_ones() {
 }
 
 #[test]
-fn the_cupboard_one_metre_further_is_regrasped_and_pivoted_as_at_the_stance() {
+fn the_cupboard_is_regrasped_after_the_approach_and_pivoted_at_arms_reach() {
     // After the approach the reach's corrections used to push: the hands sat 0.5 and 1.3 mm off
     // their grasp poses, three corrections moved neither hand (the IK turned the waist 12 mrad),
     // the third turned the cupboard 10 mrad, and the re-grasp at the high pair after the probes
     // missed with the right hand (`grasp: grippers report holding [true, false]`). Pivoted at
-    // arm's reach it must move as the catalog cupboard does (issue 4: past 0.10 m).
+    // arm's reach it must move as the cupboard at the stance did (issue 4: past 0.10 m).
     let file = far("cupboard");
     let s = common::bt_run_summary(&["trees/carry.yaml", "--object", &file, "--json"]);
     assert_eq!(s["strategy"], "pivot", "{s}");

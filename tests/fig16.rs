@@ -38,13 +38,14 @@ fn disturbed(object: &str, tag: &str, disturbances: &str) -> PathBuf {
 
 #[test]
 fn a_scripted_push_is_detected_as_a_motion_error_and_the_tree_retries() {
-    // The paper carton is pushed from 16.5 s on (its probes end by then) in 4 s cycles; a person
-    // holds it back with 85 N for 1 s from t = 21.5 s, 1 s into the second cycle, against the
-    // push's ~25 N (friction 0.2 x 122.6 N).
+    // The paper carton (1.0 m beyond the probing stance, so the mission walks there first) is
+    // pushed from 23.0 s on (its probes end by then) in 4 s cycles; a person holds it back with
+    // 85 N for 1 s from t = 28.0 s, 1 s into the second cycle, against the push's ~25 N
+    // (friction 0.2 x 122.6 N).
     let object = disturbed(
         "paper_carton",
         "push",
-        "    - push: { start_s: 21.5, duration_s: 1.0, force_n: [-85.0, 0.0, 0.0], point_m: [0.215, 0.0, 0.5] }\n",
+        "    - push: { start_s: 28.0, duration_s: 1.0, force_n: [-85.0, 0.0, 0.0], point_m: [0.215, 0.0, 0.5] }\n",
     );
     let trace = object.with_extension("jsonl");
     let _ = std::fs::remove_file(&trace);
@@ -74,10 +75,10 @@ fn a_scripted_push_is_detected_as_a_motion_error_and_the_tree_retries() {
         .find(|l| l["event"] == "write" && l["value"] == "motion_error")
         .and_then(|l| l["t"].as_f64())
         .expect("a motion error");
-    // Detected while the person pushes (21.5-22.5 s), reported after the hands have held still
+    // Detected while the person pushes (28.0-29.0 s), reported after the hands have held still
     // for execute_strategy's settle time (0.5 s) so the belief is taken at rest.
     assert!(
-        error_t > 21.5 && error_t <= 22.5 + 0.5 + 0.01,
+        error_t > 28.0 && error_t <= 29.0 + 0.5 + 0.01,
         "motion error reported at {error_t} s"
     );
     // The retry: the re-grasp branch reaches again after the error.
@@ -154,8 +155,9 @@ fn mean_between(samples: &[(f64, f64)], a: f64, b: f64) -> f64 {
 
 #[test]
 fn a_weight_added_mid_carry_raises_the_target_force() {
-    // trees/carry.yaml lifts the 1.0 kg garbage box from 5.98 s: raise 2 s, carry 3 s (from
-    // 7.98 s), hold, put down. 0.8 kg appear at 8.9 s on its centre line, halfway up. The hands
+    // trees/carry.yaml walks to the 1.0 kg garbage box and lifts it from 11.95 s: raise 2 s,
+    // carry 3 s (from 13.95 s), hold, put down. 0.8 kg appear at 14.9 s on its centre line,
+    // halfway up. The hands
     // then carry 0.8 x 9.81 = 7.85 N more. (At once, as the sim adds it: 1.5 kg sagged the hands,
     // still under impedance against the old target, by more than the motion-error detector's
     // 3 cm before the estimator caught up, measured.) The estimator of eq. (29) follows the measured force
@@ -165,7 +167,7 @@ fn a_weight_added_mid_carry_raises_the_target_force() {
     let object = disturbed(
         "garbage_box",
         "mass",
-        "    - add_mass: { at_s: 8.9, mass_kg: 0.8, point_m: [0.0, 0.0, 0.375] }\n",
+        "    - add_mass: { at_s: 14.9, mass_kg: 0.8, point_m: [0.0, 0.0, 0.375] }\n",
     );
     let (status, samples, _) = run_recording(&root().join("trees/carry.yaml"), &object, 40.0);
     assert_eq!(
@@ -173,8 +175,8 @@ fn a_weight_added_mid_carry_raises_the_target_force() {
         Status::Success,
         "the carry completes with 0.8 kg added"
     );
-    let before = mean_between(&samples, 8.4, 8.9);
-    let after = mean_between(&samples, 10.4, 10.9);
+    let before = mean_between(&samples, 14.4, 14.9);
+    let after = mean_between(&samples, 16.4, 16.9);
     println!("target force (both hands): {before:.1} N before the weight, {after:.1} N after");
     assert!(
         after - before >= 0.5 * 7.85,
@@ -185,8 +187,8 @@ fn a_weight_added_mid_carry_raises_the_target_force() {
 
 #[test]
 fn eight_kg_added_to_the_cupboard_mid_pivot_raises_the_target_force_and_the_pivot_completes() {
-    // trees/carry.yaml pivots the 20.2 kg cupboard in 2.7 s cycles from 22.64 s (cycle k from
-    // 22.64 + 2.72 (k - 1) s); 8 kg appear at 27.8 s, as the second cycle sets it down, on its
+    // trees/carry.yaml walks to the 20.2 kg cupboard and pivots it in 2.7 s cycles from 30.33 s
+    // (cycle k from 30.33 + 2.72 (k - 1) s); 8 kg appear at 35.5 s, as the second cycle sets it down, on its
     // centre line 0.9 m up: next to its own CoM (0.908 m), so the CoM stays put and statics
     // scale every hand force by the total mass, 28.2 / 20.2 = 1.40. The same run without the
     // weight is the control: the pivot's own phases and slips move its target force from
@@ -197,7 +199,7 @@ fn eight_kg_added_to_the_cupboard_mid_pivot_raises_the_target_force_and_the_pivo
     let object = disturbed(
         "cupboard",
         "mass8",
-        "    - add_mass: { at_s: 27.8, mass_kg: 8.0, point_m: [0.0, 0.0, 0.9] }\n",
+        "    - add_mass: { at_s: 35.5, mass_kg: 8.0, point_m: [0.0, 0.0, 0.9] }\n",
     );
     let tree = root().join("trees/carry.yaml");
     let (_, plain, _) = run_recording(&tree, &root().join("objects/cupboard.yaml"), 120.0);
@@ -208,12 +210,12 @@ fn eight_kg_added_to_the_cupboard_mid_pivot_raises_the_target_force_and_the_pivo
         "the pivot completes with 8 kg added"
     );
     assert!(d[0] >= 0.10, "pivoted {:.3} m", d[0]);
-    let before = mean_between(&loaded, 25.4, 27.8);
-    let ratio = mean_between(&loaded, 30.8, 38.9) / mean_between(&plain, 30.8, 38.9);
+    let before = mean_between(&loaded, 33.1, 35.5);
+    let ratio = mean_between(&loaded, 38.5, 46.6) / mean_between(&plain, 38.5, 46.6);
     let per_cycle = |s: &[(f64, f64)]| -> String {
         (2..=6)
             .map(|k| {
-                let t0 = 22.64 + 2.72 * (k - 1) as f64;
+                let t0 = 30.33 + 2.72 * (k - 1) as f64;
                 format!("{:.1}", mean_between(s, t0, t0 + 2.72))
             })
             .collect::<Vec<_>>()

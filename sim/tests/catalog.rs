@@ -108,9 +108,10 @@ fn catalog_has_the_papers_objects_with_consistent_predictions() {
             );
             assert!(b.size_m.y <= 0.45, "{name} too wide for the arms");
         }
-        // Near face 0.25-0.35 m ahead of the ankles.
+        // Near face 1.28 m ahead of the ankles: 1.0 m beyond the probing stance (0.28 m), where
+        // every mission walks first (objects/generate_catalog.py, issue 13).
         let near = spec.kinematic.start_pose.translation.x - depth(spec) / 2.0;
-        assert!((0.25..=0.35).contains(&near), "{name} near face at {near}");
+        assert!((near - 1.28).abs() < 1e-9, "{name} near face at {near}");
     }
 }
 

@@ -10,5 +10,6 @@ trees:
     sequence:
       name: approach
       children:
+        - walk_to: {name: approach, frame: near_face, x_m: -0.28}   # to the probing stance (trees/lib/probe.yaml)
         - reach: {grasp: high, standoff_m: 0.016}
         - grasp

@@ -12,6 +12,7 @@ trees:
       name: shove
       children:
         - select_grasp_point: {strategy: shove, grasp: "{grasp}"}
+        - walk_to: {name: approach, frame: near_face, x_m: -0.28}   # to the probing stance (trees/lib/probe.yaml)
         - reach: {grasp: "{grasp}"}
         - grasp
         - key_motion_spo:

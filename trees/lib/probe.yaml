@@ -19,8 +19,8 @@ trees:
       children:
         - select_grasp_point: {strategy: lift, grasp: "{probe_grasp}"}
         # The probing stance: the object's near face 0.28 m ahead of the feet's middle, facing
-        # it (the knees' and hands' clearance; where every catalog and test object stands from
-        # a robot at the origin). An object already there needs no step.
+        # it (the knees' and hands' clearance). Every catalog object stands 1.0 m beyond it from
+        # a robot at the origin (six steps); an object already there needs no step.
         - walk_to: {name: approach, frame: near_face, x_m: -0.28}
         - reach: {grasp: "{probe_grasp}"}
         - grasp
