@@ -7,7 +7,9 @@
 //! and whether the robot fell.
 //!
 //! `--stabilizer` walks with the foot damping stabilizer on; `--push N` pushes the waist
-//! sideways (+y) with N newtons for 0.2 s half way through the forward walk.
+//! sideways (+y) with N newtons for 0.2 s half way through the forward walk; `--plan-ahead S`
+//! hands each walk to preview control S seconds before its first weight shift
+//! (`GaitParams::plan_ahead_s`, default 0; 1.0 removes the rocking at the start of a walk).
 //!
 //! Run from the workspace root: `cargo run --release --example walk -- --forward 2 --turn 90`.
 
@@ -21,6 +23,7 @@ fn parse() -> Result<WalkTrial, String> {
         turn_rad: 90f64.to_radians(),
         stabilizer: false,
         push_n: 0.0,
+        plan_ahead_s: None,
     };
     let mut it = std::env::args().skip(1);
     let num = |v: Option<String>, what: &str| -> Result<f64, String> {
@@ -36,6 +39,7 @@ fn parse() -> Result<WalkTrial, String> {
             "--turn" => a.turn_rad = num(it.next(), "--turn")?.to_radians(),
             "--push" => a.push_n = num(it.next(), "--push")?,
             "--stabilizer" => a.stabilizer = true,
+            "--plan-ahead" => a.plan_ahead_s = Some(num(it.next(), "--plan-ahead")?.max(0.0)),
             other => return Err(format!("unknown argument {other}")),
         }
     }

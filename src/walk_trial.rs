@@ -27,6 +27,8 @@ pub struct WalkTrial {
     /// A sideways (+y, left) push on the waist for 0.2 s half way through the forward walk, N
     /// (0: none).
     pub push_n: f64,
+    /// `GaitParams::plan_ahead_s` for this walk, s (`None`: the default).
+    pub plan_ahead_s: Option<f64>,
 }
 
 /// What the walk did (ground truth).
@@ -34,7 +36,8 @@ pub struct WalkTrial {
 pub struct WalkReport {
     /// The feet's final middle frame: x, y (m), yaw (rad).
     pub end: (f64, f64, f64),
-    /// Duration of the forward walk, from the request to standing still, s.
+    /// Duration of the forward walk, from its first weight shift (the request plus
+    /// `GaitParams::plan_ahead_s`) to standing still, s.
     pub forward_s: f64,
     /// Footsteps taken.
     pub steps: usize,
@@ -64,6 +67,9 @@ pub fn run_walk(root: &Path, trial: &WalkTrial) -> Result<WalkReport, String> {
         ..ControllerConfig::default()
     };
     config.stabilizer.on = trial.stabilizer;
+    if let Some(lead) = trial.plan_ahead_s {
+        config.gait.plan_ahead_s = lead;
+    }
     let mut ctl = Controller::new(model, config).map_err(|e| e.to_string())?;
     let dt = robot.control_period_s();
     let wall = Instant::now();
@@ -88,10 +94,12 @@ pub fn run_walk(root: &Path, trial: &WalkTrial) -> Result<WalkReport, String> {
         for _ in 0..(1.0 / dt).round() as usize {
             period(&mut robot, &mut ctl, &mut meter)?;
         }
-        let start = ctl.state().time_s;
         let n = ctl
             .walk_to(trial.forward_m, 0.0, 0.0, false)
             .map_err(|e| e.to_string())?;
+        // From the first weight shift: the walk is handed to preview control
+        // `GaitParams::plan_ahead_s` ahead, and the robot stands still until then.
+        let start = ctl.walk_plan().map_or(ctl.state().time_s, |p| p.start_s());
         steps += n;
         if trial.push_n != 0.0 {
             let plan_s = ctl.walk_plan().map_or(0.0, |p| p.end_s() - p.start_s());

@@ -18,6 +18,7 @@ fn trial(turn_deg: f64, stabilizer: bool, push_n: f64) -> WalkTrial {
         turn_rad: turn_deg.to_radians(),
         stabilizer,
         push_n,
+        plan_ahead_s: None,
     }
 }
 
@@ -47,6 +48,36 @@ fn the_robot_walks_two_metres_then_turns_ninety_degrees_left() {
     eprintln!(
         "walk: {} steps, ZMP margin {:.4} m (conservative polygon), {:.4} m (whole sole)",
         r.steps, r.meter.min_margin_conservative_m, r.meter.min_margin_sole_m
+    );
+}
+
+#[test]
+fn a_walk_handed_to_preview_control_ahead_starts_without_rocking_onto_a_sole_edge() {
+    // Started at once, the whole first shift and step enter the preview window in one period;
+    // the planned CoM jumps sideways and the robot rocks onto one sole's outer edge, then the
+    // other's (the whole-sole margin reaches 0: the sole tips). Handed over
+    // `plan_ahead_s` = 1.0 s ahead (where the preview gains have fallen to 2.8 %), the ZMP
+    // stays inside every supporting sole with margin, and the conservative margin improves.
+    let at_once = run_walk(&common::root(), &trial(0.0, false, 0.0)).expect("walk runs");
+    let ahead = WalkTrial {
+        plan_ahead_s: Some(1.0),
+        ..trial(0.0, false, 0.0)
+    };
+    let ahead = run_walk(&common::root(), &ahead).expect("walk runs");
+    assert!(!ahead.meter.fell && !at_once.meter.fell);
+    let (a, o) = (&ahead.meter, &at_once.meter);
+    println!(
+        "margins, conservative / whole sole: at once {:.4} / {:.4} m, 1.0 s ahead {:.4} / {:.4} m",
+        o.min_margin_conservative_m,
+        o.min_margin_sole_m,
+        a.min_margin_conservative_m,
+        a.min_margin_sole_m
+    );
+    assert!(o.min_margin_sole_m < 0.002, "at once: {o:?}");
+    assert!(a.min_margin_sole_m >= 0.005, "ahead: {a:?}");
+    assert!(
+        a.min_margin_conservative_m >= o.min_margin_conservative_m + 0.003,
+        "ahead {a:?} against at once {o:?}"
     );
 }
 

@@ -15,11 +15,16 @@ use crate::control::gait::footstep_planner::{middle_frame, plan_footsteps};
 use crate::control::gait::{Footstep, WalkPlan};
 
 impl Controller {
-    /// Starts walking `steps` (in order, feet alternating as given) from the next period;
+    /// Starts walking `steps` (in order, feet alternating as given) `GaitParams::plan_ahead_s`
+    /// from now (standing still until then, so that preview control sees the walk coming);
     /// with `carry_hands` the hand references move with the body (module doc). Refused while
     /// another walk is under way or before the first sensor frame.
     pub fn walk(&mut self, steps: Vec<Footstep>, carry_hands: bool) -> Result<(), ControlError> {
-        self.walk_at(self.state.time_s, steps, carry_hands)
+        self.walk_at(
+            self.state.time_s + self.config.gait.plan_ahead_s,
+            steps,
+            carry_hands,
+        )
     }
 
     /// As [`Controller::walk`], starting at sim time `start_s` (not before now): a walk planned

@@ -30,18 +30,33 @@ impl Footstep {
 /// each field says where from).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GaitParams {
-    /// Single support per step, s. Default 0.7 (issue 13: 0.7-1.0 s for HRP-2-class robots;
-    /// hrpsys-base's HRP-2 default step is 1.1 s with a 0.32 double-support ratio, FACTS.md).
+    /// Single support per step, s. Default 0.6: issue 13 suggests 0.7-1.0 s for HRP-2-class
+    /// robots (hrpsys-base's HRP-2 default step is 1.1 s with a 0.32 double-support ratio,
+    /// FACTS.md), but 0.2 m strides then fall under the issue's 0.2 m/s, and 0.7 and 0.8 s
+    /// measured the same ZMP margin as 0.6 (README, Walking).
     pub single_support_s: f64,
-    /// Double support between two steps, s. Default 0.2 (22 % of a 0.9 s step).
+    /// Double support between two steps, s. Default 0.15 (20 % of a 0.75 s step).
     pub double_support_s: f64,
     /// The first weight shift, from both feet onto the first stance foot, s. Default 0.6.
     pub start_shift_s: f64,
     /// The last weight shift back to the middle of both feet, s. Default 0.6.
     pub end_shift_s: f64,
     /// How long the plan holds the final reference after the last shift so that the CoM
-    /// settles over it, s. Default 0.6 (about two LIPM time constants, `sqrt(z_c / g)` = 0.29 s).
+    /// settles over it, s. Default 0.3 (about one LIPM time constant, `sqrt(z_c / g)` = 0.29 s).
     pub settle_s: f64,
+    /// How far ahead of its first weight shift a walk is handed to preview control, s: the
+    /// robot stands still meanwhile, and the walk's ZMP reference enters the preview window at
+    /// its far end, where the preview gains are small. A walk started at once (0) reveals its
+    /// whole first shift and step to the preview in one period: the planned CoM jumped to
+    /// 0.2 m/s sideways within 50 ms, unloaded the foot it moved towards, and the robot rocked
+    /// from one sole's outer edge to the other's for about a second (measured,
+    /// `examples/walk`). 1.0 s (the preview gains beyond 1.0 s of the 1.6 s window carry 2.8 %
+    /// of their weight, `behaviors/tests/control_preview.rs`; the force ramps use the same
+    /// lead) removes that: the walk's ZMP margin goes from −11.0 to −7.1 mm. Default 0 all the
+    /// same, an experiment (`examples/walk --plan-ahead 1.0`): with 1.0 the cupboard's re-grasp
+    /// after the approach missed with both hands and the panel's pivot failed (measured, not
+    /// understood yet).
+    pub plan_ahead_s: f64,
     /// Swing-foot lift at mid-swing, m. Default 0.05.
     pub swing_height_m: f64,
     /// Largest forward (and 60 % of it backward) stride per step, m. Default 0.2.
@@ -67,6 +82,7 @@ impl Default for GaitParams {
             start_shift_s: 0.6,
             end_shift_s: 0.6,
             settle_s: 0.3,
+            plan_ahead_s: 0.0,
             swing_height_m: 0.05,
             max_stride_m: 0.2,
             max_side_m: 0.1,
@@ -98,6 +114,12 @@ impl GaitParams {
         }
         if !(self.settle_s.is_finite() && self.settle_s >= 0.0) {
             return Err(format!("gait: settle_s = {} must be >= 0", self.settle_s));
+        }
+        if !(self.plan_ahead_s.is_finite() && self.plan_ahead_s >= 0.0) {
+            return Err(format!(
+                "gait: plan_ahead_s = {} must be >= 0",
+                self.plan_ahead_s
+            ));
         }
         if !(self.swing_height_m > 0.0 && self.swing_height_m <= 0.3) {
             return Err(format!(
