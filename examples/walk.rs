@@ -9,7 +9,9 @@
 //! `--stabilizer` walks with the foot damping stabilizer on; `--push N` pushes the waist
 //! sideways (+y) with N newtons for 0.2 s half way through the forward walk; `--plan-ahead S`
 //! hands each walk to preview control S seconds before its first weight shift
-//! (`GaitParams::plan_ahead_s`, default 0; 1.0 removes the rocking at the start of a walk).
+//! (`GaitParams::plan_ahead_s`, default 0; 1.0 removes the rocking at the start of a walk);
+//! `--upright-waist W` weighs the waist-upright rows of the IK W while walking
+//! (`IkConfig::walking_waist_weight`).
 //!
 //! Run from the workspace root: `cargo run --release --example walk -- --forward 2 --turn 90`.
 
@@ -24,6 +26,7 @@ fn parse() -> Result<WalkTrial, String> {
         stabilizer: false,
         push_n: 0.0,
         plan_ahead_s: None,
+        walking_waist_weight: None,
     };
     let mut it = std::env::args().skip(1);
     let num = |v: Option<String>, what: &str| -> Result<f64, String> {
@@ -40,6 +43,9 @@ fn parse() -> Result<WalkTrial, String> {
             "--push" => a.push_n = num(it.next(), "--push")?,
             "--stabilizer" => a.stabilizer = true,
             "--plan-ahead" => a.plan_ahead_s = Some(num(it.next(), "--plan-ahead")?.max(0.0)),
+            "--upright-waist" => {
+                a.walking_waist_weight = Some(num(it.next(), "--upright-waist")?.max(0.0))
+            }
             other => return Err(format!("unknown argument {other}")),
         }
     }

@@ -29,6 +29,8 @@ pub struct WalkTrial {
     pub push_n: f64,
     /// `GaitParams::plan_ahead_s` for this walk, s (`None`: the default).
     pub plan_ahead_s: Option<f64>,
+    /// `IkConfig::walking_waist_weight` for this walk (`None`: the default).
+    pub walking_waist_weight: Option<f64>,
 }
 
 /// What the walk did (ground truth).
@@ -69,6 +71,9 @@ pub fn run_walk(root: &Path, trial: &WalkTrial) -> Result<WalkReport, String> {
     config.stabilizer.on = trial.stabilizer;
     if let Some(lead) = trial.plan_ahead_s {
         config.gait.plan_ahead_s = lead;
+    }
+    if trial.walking_waist_weight.is_some() {
+        config.ik.walking_waist_weight = trial.walking_waist_weight;
     }
     let mut ctl = Controller::new(model, config).map_err(|e| e.to_string())?;
     let dt = robot.control_period_s();

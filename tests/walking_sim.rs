@@ -19,6 +19,7 @@ fn trial(turn_deg: f64, stabilizer: bool, push_n: f64) -> WalkTrial {
         stabilizer,
         push_n,
         plan_ahead_s: None,
+        walking_waist_weight: None,
     }
 }
 

@@ -379,11 +379,16 @@ impl WholeBodyIk {
         self.state.frame_jacobian_into(root, &mut self.jac)?;
         self.j2.row_mut(14).copy_from(&(self.jac.row(5) * wp));
         self.e2[14] = yaw_error(&root_rot) * wp;
+        // While walking, the waist upright may weigh more (`IkConfig::walking_waist_weight`).
+        let wt = match (self.waist_height_m, self.config.walking_waist_weight) {
+            (Some(_), Some(w)) => w,
+            _ => wp,
+        };
         for r in 0..2 {
             self.j2
                 .row_mut(16 + r)
-                .copy_from(&(self.jac.row(3 + r) * wp));
-            self.e2[16 + r] = tilt[r].clamp(-ma, ma) * wp;
+                .copy_from(&(self.jac.row(3 + r) * wt));
+            self.e2[16 + r] = tilt[r].clamp(-ma, ma) * wt;
         }
         if let Some(h) = self.waist_height_m {
             // The lower sole: the stance foot's, while the other swings.
