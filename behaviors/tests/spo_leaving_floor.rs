@@ -74,7 +74,8 @@ fn garbage_box_saturates_at_5_n_per_hand() {
     // test must hold for `confirm_samples` = 3 ticks. With noise, at most one window (0.15 s)
     // plus the two further confirming ticks plus one tick, since a window entirely after the
     // kink holds only noise, whose slope (σ 0.33 N/s here) is far below 0.3 x the 12 N/s
-    // commanded rate. The floor's letting go (0.1 mm of rise) takes 0.115 s, inside that.
+    // commanded rate. The floor's letting go (0.15 mm of rise) takes 0.141 s and is confirmed
+    // two ticks later, 0.161 s, inside that.
     assert!(
         latency > 0.0 && latency <= 0.15 + 3.0 * DT + 1e-9,
         "latency {latency}"
@@ -166,8 +167,16 @@ fn bad_input_and_config_are_errors() {
 
 /// Runs a detector on `signal(t) -> (per-hand reaction, lowest-corner rise)` under the
 /// 6 N/s ramp to 20 N; returns the verdict.
-fn run(signal: impl Fn(f64) -> (f64, f64)) -> haul_behaviors::spo::LeavingFloorVerdict {
-    let mut d = LeavingFloorDetector::new(&set(), LeavingFloorConfig::default(), 20.0).unwrap();
+fn run(signal: impl FnMut(f64) -> (f64, f64)) -> haul_behaviors::spo::LeavingFloorVerdict {
+    run_with(LeavingFloorConfig::default(), signal)
+}
+
+/// As [`run`], with `config`.
+fn run_with(
+    config: LeavingFloorConfig,
+    mut signal: impl FnMut(f64) -> (f64, f64),
+) -> haul_behaviors::spo::LeavingFloorVerdict {
+    let mut d = LeavingFloorDetector::new(&set(), config, 20.0).unwrap();
     for i in 0..2000 {
         let t = i as f64 * DT;
         let cmd = (RAMP * t).min(20.0);
@@ -232,4 +241,73 @@ fn a_lift_at_the_end_of_the_ramp_is_a_lift() {
     // A reaction that also stops short but with the floor still under the object is still.
     let v = run(|t| ((RAMP * t).min(18.1), 0.0));
     assert_eq!(v.outcome, LeavingFloorOutcome::Still, "{v:?}");
+}
+
+/// The reaction of a box that tips at 12 N per hand (as in
+/// `an_object_tipping_under_the_pull_is_not_lifted`), N per hand.
+fn tipping_reaction(t: f64) -> f64 {
+    let (f_tip, tau_tip) = (12.0, 0.34);
+    let t_tip = f_tip / RAMP;
+    let meas = if t < t_tip {
+        RAMP * t
+    } else {
+        let u = t - t_tip;
+        f_tip + RAMP * (u - tau_tip * (1.0 - (-u / tau_tip).exp()))
+    };
+    meas.min(20.0)
+}
+
+/// The lowest-corner rise estimate of a box the pull tips, as the hands see it with --noise
+/// (measured on the four boxes too heavy to lift that read `lifted` in the 500-box noisy
+/// sweep): a drift that grows to 0.08 mm once the object tips, the per-sample scatter of the
+/// grip's turn (uniform, σ 1.5e-5 m), and now and then one sample 0.075 mm further out.
+fn tipped_rise(noise: &mut Noise, i: usize, t: f64) -> f64 {
+    let drift = 8e-5 * ((t - 2.0) / 1.0).clamp(0.0, 1.0);
+    let spike = if i % 13 == 12 { 7.5e-5 } else { 0.0 };
+    drift + noise.next(2.6e-5) + spike
+}
+
+#[test]
+fn a_noisy_rise_estimate_on_a_tipped_object_is_not_a_lift() {
+    // Issue 12 with --noise: the reaction saturates as the object tips (its far edge stays on
+    // the floor), and the corner-rise estimate crosses the threshold in single samples only.
+    let signal = || {
+        let (mut noise, mut i) = (Noise(23), 0usize);
+        move |t: f64| {
+            let rise = tipped_rise(&mut noise, i, t);
+            i += 1;
+            (tipping_reaction(t), rise)
+        }
+    };
+    let v = run(signal());
+    assert_eq!(v.outcome, LeavingFloorOutcome::Still, "{v:?}");
+    // The control: the same signals read `lifted` when one sample of 0.1 mm was enough (the
+    // detector before issue 12's noisy sweep).
+    let one_sample = LeavingFloorConfig {
+        lift_rise_m: 1e-4,
+        rise_confirm_samples: 1,
+        ..Default::default()
+    };
+    let v = run_with(one_sample, signal());
+    assert_eq!(v.outcome, LeavingFloorOutcome::Lifted, "{v:?}");
+}
+
+#[test]
+fn a_lift_seen_through_the_same_noise_is_a_lift() {
+    // The control case: the floor lets go at 12 N per hand, and the same scatter (spikes
+    // included) rides on the lifted object's rise; the verdict comes within the garbage-box
+    // test's bound plus the rise's own: 0.15 mm after 0.141 s, confirmed two ticks later.
+    let t_kink = 12.0 / RAMP;
+    let (mut noise, mut i) = (Noise(29), 0usize);
+    let v = run(|t| {
+        let rise = rise_after(t - t_kink) + tipped_rise(&mut noise, i, 0.0);
+        i += 1;
+        ((RAMP * t).min(12.0), rise)
+    });
+    assert_eq!(v.outcome, LeavingFloorOutcome::Lifted, "{v:?}");
+    let latency = v.time_s - t_kink;
+    assert!(
+        latency > 0.0 && latency <= 0.15 + 3.0 * DT + 1e-9,
+        "latency {latency}"
+    );
 }

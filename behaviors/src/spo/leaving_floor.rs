@@ -17,12 +17,13 @@
 //!    the corner rise of 3. rejects the start-up lag it was for);
 //! 3. *lifted* when the command rises at `min_command_rate_n_s` or more, and the measured
 //!    slope falls below `saturation_ratio` of the commanded one, *and* the object's lowest
-//!    bottom corner has risen `lift_rise_m` (the floor let go: an object that tips under the
-//!    pull also stops the reaction for a while, see [`crate::spo::floor_clearance`]); the
-//!    saturation force is the measured force per hand at that sample;
+//!    bottom corner has risen `lift_rise_m`, at each of the last `rise_confirm_samples`
+//!    samples (the floor let go: an object that tips under the pull also stops the reaction
+//!    for a while, see [`crate::spo::floor_clearance`]); the saturation force is the measured
+//!    force per hand at that sample;
 //! 4. when a hand's command reaches f_z,th (eq. 25 capped, 20 N in the paper; input): *lifted*
-//!    if the lowest corner has risen `lift_rise_m` with the reaction `min_gap_n` below the
-//!    command, else *still*.
+//!    if the lowest corner has risen `lift_rise_m` over the last `rise_confirm_samples`
+//!    samples with the reaction `min_gap_n` below the command, else *still*.
 //!
 //! # Latency
 //! After saturation the measured sum is flat; a fraction u of the window after the kink makes
@@ -30,7 +31,9 @@
 //! 0.637 × 0.15 s = 0.096 s, plus one 10 ms tick, without noise. With noise the ratio
 //! fluctuates, but a window lying wholly after the kink holds only noise: as long as the noise
 //! slope stays below `saturation_ratio` × the commanded rate, the verdict comes at most one
-//! window plus one tick after saturation, 0.16 s, inside issue 4's 0.2 s.
+//! window plus one tick after saturation, 0.16 s, inside issue 4's 0.2 s. The corner rise
+//! needs 0.141 s to reach `lift_rise_m` after the floor let go and two ticks more to be
+//! confirmed, 0.161 s; where that comes after the force test it sets the latency.
 //!
 //! # Why this is not written as a key-motion pattern
 //! The generic matcher compares an *object motion* with ṽ (Table II: ż > ε). This probe
@@ -85,14 +88,33 @@ pub struct LeavingFloorConfig {
     /// together with the gap test, while a real saturation passes every sample from then on.
     pub confirm_samples: u32,
     /// Rise of the object's lowest bottom corner, m, that must come with the saturation
-    /// (default 1e-4; see [`crate::spo::floor_clearance`]). A reaction that stops rising while
+    /// (default 1.5e-4; see [`crate::spo::floor_clearance`]). A reaction that stops rising while
     /// the object turns about a bottom edge (tipping under the pull) is not a lift: the force
     /// follows again once the hands have moved. After a real lift the hands rise at
     /// `gap / D`, the gap growing at the ramp rate: 6 N/s per hand against the probe's
-    /// D = 400 N·s/m give `0.0075 t²` m, 0.1 mm after 0.115 s. Before saturation the estimate
-    /// stays within ±0.03 mm of zero (grip stretch and turn, measured on a 10.6 kg box), so
-    /// 0.1 mm is three times that.
+    /// D = 400 N·s/m give `0.0075 t²` m, 0.15 mm after 0.141 s, and the rise goes on growing.
+    /// On the floor the estimate is not zero. Without sensor noise it stays within ±0.03 mm
+    /// (grip stretch and turn, measured on a 10.6 kg box and on four boxes the pull tips 2-10
+    /// mrad). With HRP-2-class noise (`--noise`) it carries, besides each sample's scatter (see
+    /// `rise_confirm_samples`), a part that drifts up as the pull tips the object: measured on
+    /// 32 boxes too heavy to lift (the 28 nearest the lift boundary and four the old 0.1 mm read
+    /// `lifted`), the estimate held over three samples reached 0.085 mm. 0.15 mm is 1.8 times
+    /// that, and four per-sample scatters above it. The drift does not grow with the object's
+    /// turn (0.085 mm at 1.3 mrad, 0.067 mm at 7.4 mrad), so neither does the threshold.
     pub lift_rise_m: f64,
+    /// Consecutive samples at which the lowest corner's rise must be `lift_rise_m` or more
+    /// (default 3: as `confirm_samples` for the force, 20 ms of the 10 ms tick after the first).
+    /// The estimate of each sample carries the wrist sensors' noise: the grip's turn comes from
+    /// one torque reading per hand, which with `--noise` scatters by about 4e-5 rad from sample
+    /// to sample, and through the far corner's lever the rise by σ = 0.9-1.9e-5 m (measured,
+    /// sample-to-sample differences over √2, on five boxes). On top of the drift of
+    /// `lift_rise_m` (0.06-0.08 mm), one sample past the old 0.1 mm was a 1-3 σ event among the
+    /// hundreds of the ramp and the hold at f_z,th: it read `lifted` for four boxes too heavy to
+    /// lift in the 500-box noisy sweep. Three in a row is about the cube of that chance. A
+    /// lifted object's rise grows by 2e-5 m per tick already as it crosses 0.15 mm, and faster
+    /// after, so the confirmation costs about its two ticks (measured on 53 lifts of the sweeps,
+    /// with the new `lift_rise_m`: 0 to 50 ms later than before).
+    pub rise_confirm_samples: u32,
     /// Time the command is held at f_z,th before the verdict is `still`, s (default
     /// `HOLD_AT_CAP_S`).
     pub hold_at_cap_s: f64,
@@ -116,7 +138,8 @@ impl Default for LeavingFloorConfig {
             min_force_n: 0.5,
             min_gap_n: 1.5,
             confirm_samples: 3,
-            lift_rise_m: 1e-4,
+            lift_rise_m: 1.5e-4,
+            rise_confirm_samples: 3,
             hold_at_cap_s: HOLD_AT_CAP_S,
         }
     }
@@ -162,6 +185,8 @@ pub struct LeavingFloorDetector {
     armed: bool,
     /// Consecutive samples that passed the saturation test.
     saturated_samples: u32,
+    /// Consecutive samples whose lowest-corner rise reached `lift_rise_m`.
+    risen_samples: u32,
     /// When the command first reached f_z,th, s.
     at_cap_since_s: Option<f64>,
     last_t_s: Option<f64>,
@@ -222,6 +247,7 @@ impl LeavingFloorDetector {
             meas: SlopeWindow::new(c.window_s),
             armed: false,
             saturated_samples: 0,
+            risen_samples: 0,
             at_cap_since_s: None,
             last_t_s: None,
             verdict: None,
@@ -254,6 +280,12 @@ impl LeavingFloorDetector {
             ],
         )?;
         self.last_t_s = Some(t_s);
+        if lowest_rise_m >= self.config.lift_rise_m {
+            self.risen_samples += 1;
+        } else {
+            self.risen_samples = 0;
+        }
+        let risen = self.risen_samples >= self.config.rise_confirm_samples.max(1);
         self.cmd.push(t_s, command_n[0] + command_n[1]);
         self.meas.push(t_s, measured_n[0] + measured_n[1]);
         if let (Some(bc), Some(bm)) = (self.cmd.slope(), self.meas.slope())
@@ -274,9 +306,7 @@ impl LeavingFloorDetector {
                 self.saturated_samples = 0;
             }
             // The force says saturated; the floor let go only if the lowest corner rose too.
-            if self.saturated_samples >= self.config.confirm_samples.max(1)
-                && lowest_rise_m >= self.config.lift_rise_m
-            {
+            if self.saturated_samples >= self.config.confirm_samples.max(1) && risen {
                 self.verdict = Some(LeavingFloorVerdict {
                     outcome: LeavingFloorOutcome::Lifted,
                     verdict: self.lift_verdict.clone(),
@@ -297,7 +327,7 @@ impl LeavingFloorDetector {
             // the pull had tipped follows the command only as fast as the hands rise.
             let since = *self.at_cap_since_s.get_or_insert(t_s);
             let gap_n = (command_n[0] + command_n[1]) - (measured_n[0] + measured_n[1]);
-            let lifted = lowest_rise_m >= self.config.lift_rise_m && gap_n >= self.config.min_gap_n;
+            let lifted = risen && gap_n >= self.config.min_gap_n;
             let (outcome, verdict, strategy) = if lifted {
                 (
                     LeavingFloorOutcome::Lifted,
