@@ -25,6 +25,11 @@
 //! φ the roll (positive when the left side rises), both small. The lowest corner's rise is the
 //! minimum over the corners: about zero while the object stands or pivots on an edge or corner,
 //! and the whole object's rise once it hangs from the hands.
+//!
+//! With sensor noise the estimate scatters from sample to sample (the grip's turn comes from the
+//! wrist torques, each lever `r_x` multiplies it) and drifts, measured, by up to 0.085 mm
+//! while the pull tips the object; the detector therefore asks for `lift_rise_m` over
+//! `rise_confirm_samples` consecutive samples (see [`crate::spo::LeavingFloorConfig`]).
 
 use nalgebra::{Point3, Vector3};
 
