@@ -56,10 +56,13 @@ motion:
   cycles: 7
   keep_heading: true
   until_out_of_reach: true
-  # with a goal: cycles until the object is within 0.08 m of it (a cycle moves it 0.02-0.03 m),
+  # with a goal: cycles until the object is within 0.10 m of it (a cycle moves it 0.02-0.03 m),
   # and on while one more cycle is expected to end nearer (the distance left is more than half
-  # of the last cycle's advance)
-  until_goal: { tolerance_m: 0.08, max_cycles: 40 }
+  # of the last cycle's advance). 0.10 m is what a pivot to a goal is asked (issue 13). The
+  # stop is at the nearest cycle; the tolerance matters only for an object that cannot come
+  # nearer: the PC case drifts 0.08-0.09 m sideways as it pivots, and at 0.08 it cycled on past
+  # its goal until the time ran out (measured).
+  until_goal: { tolerance_m: 0.10, max_cycles: 40 }
   steps:
     # with a goal: first step back to the starting stance relative to where the object is
     # believed to be, so that the arms never run out of reach; none is needed before the first
