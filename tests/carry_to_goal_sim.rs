@@ -13,13 +13,13 @@ mod common;
 use serde_json::Value;
 
 /// The catalog object's file (1.0 m beyond the probing stance).
-fn far(object: &str) -> String {
+fn catalog_file(object: &str) -> String {
     format!("objects/{object}.yaml")
 }
 
-/// The far object carried to a goal 1.1 m beyond its start: at least 1.0 m, within 0.05 m.
+/// The catalog object carried to a goal 1.1 m beyond its start: at least 1.0 m, within 0.05 m.
 fn carried_to_goal(object: &str, strategy: &str) -> Value {
-    let s = common::carried_to_goal(&far(object), 1.1, strategy);
+    let s = common::carried_to_goal(&catalog_file(object), 1.1, strategy);
     let err = s["goal_error_m"].as_f64().expect("goal_error_m");
     assert!(err <= 0.05, "{object}: {err} m from the goal: {s}");
     let dx = s["object_displacement_m"][0].as_f64().unwrap();
@@ -46,7 +46,7 @@ fn catalog_objects_one_metre_beyond_the_stance_are_approached_and_decided() {
         ("drawer", "push"),
         ("cupboard", "pivot"),
     ] {
-        let file = far(object);
+        let file = catalog_file(object);
         let s = common::bt_run_summary(&["trees/decide.yaml", "--object", &file, "--json"]);
         assert_eq!(s["status"], "success", "{object}: {s}");
         assert_eq!(s["strategy"], strategy, "{object}: {s}");
@@ -62,7 +62,7 @@ fn the_cupboard_is_regrasped_after_the_approach_and_pivoted_at_arms_reach() {
     // the third turned the cupboard 10 mrad, and the re-grasp at the high pair after the probes
     // missed with the right hand (`grasp: grippers report holding [true, false]`). Pivoted at
     // arm's reach it must move as the cupboard at the stance did (issue 4: past 0.10 m).
-    let file = far("cupboard");
+    let file = catalog_file("cupboard");
     let s = common::bt_run_summary(&["trees/carry.yaml", "--object", &file, "--json"]);
     assert_eq!(s["strategy"], "pivot", "{s}");
     assert_eq!(s["status"], "success", "{s}");
