@@ -13,8 +13,8 @@ use std::sync::OnceLock;
 use std::time::Instant;
 
 use haul::sim_world::{
-    LIFT_EVENT_FLOOR_FRACTION, ObjectSample, PhysicalEvent, SLIDE_EVENT_M, TILT_EVENT_RAD,
-    spo_latencies,
+    LIFT_EVENT_FLOOR_FRACTION, LIFT_EVENT_WINDOW_S, ObjectSample, PhysicalEvent, SLIDE_EVENT_M,
+    TILT_EVENT_RAD, spo_latencies,
 };
 use haul_behaviors::leaves::VerdictRecord;
 use nalgebra::Vector3;
@@ -354,17 +354,33 @@ fn track(t0: f64, t1: f64, f: impl Fn(f64) -> ObjectSample) -> Vec<ObjectSample>
 
 #[test]
 fn the_latency_is_measured_from_the_first_sample_past_the_threshold() {
-    // A slide at 2.5 mm/s from t = 1 s: 0.5 mm (SLIDE_EVENT_M) is passed at 1.2 s; a verdict
-    // at 1.35 s is 0.15 s late. A tilt at 0.01 rad/s from 1 s passes 0.002 rad at 1.2 s.
+    // A slide at 2.5 mm/s from t = 1 s passes 0.5 mm (SLIDE_EVENT_M) at 1.2 s; the motion that
+    // got it there began at 1 s, where its speed over the last 10 ms first reached 1 mm/s
+    // (SLIDE_ONSET_SPEED_M_S): 4 ms in. A verdict at 1.15 s is 0.146 s late.
     let slide = track(0.0, 2.0, |t| {
         sample(t, 0.0025 * (t - 1.0).max(0.0), 0.0, 0.0, 100.0)
     });
-    let l = spo_latencies(&[verdict("slide", 0.5, 1.35)], &slide);
+    let l = spo_latencies(&[verdict("slide", 0.5, 1.15)], &slide);
     assert_eq!(l[0].event, Some(PhysicalEvent::Slide));
     let e = l[0].event_s.expect("slide seen");
-    // The first 1 ms sample strictly past 0.5 mm: within one period after 1.2 s.
-    assert!(e > 1.2 - 1e-9 && e <= 1.201 + 1e-9, "{e}");
-    assert!((l[0].latency_s.unwrap() - (1.35 - e)).abs() < 1e-12);
+    assert!(e > 1.004 - 1e-9 && e <= 1.005 + 1e-9, "{e}");
+    assert!((l[0].latency_s.unwrap() - (1.15 - e)).abs() < 1e-12);
+    // A creep at 0.5 mm/s never reaches 1 mm/s: its event is the first sample past the mark,
+    // 1.0 s. A creep of 0.2 mm, a stop, then a slide at 2.5 mm/s from 3 s: the slide's onset.
+    let creep = track(0.0, 2.0, |t| sample(t, 0.0005 * t, 0.0, 0.0, 100.0));
+    let e = spo_latencies(&[verdict("slide", 0.0, 1.5)], &creep)[0]
+        .event_s
+        .expect("creep past the mark");
+    assert!(e > 1.0 - 1e-9 && e <= 1.001 + 1e-9, "{e}");
+    let crept_then_slid = track(0.0, 4.0, |t| {
+        let x = 0.0005 * t.min(0.4) + 0.0025 * (t - 3.0).max(0.0);
+        sample(t, x, 0.0, 0.0, 100.0)
+    });
+    let e = spo_latencies(&[verdict("slide", 0.0, 3.5)], &crept_then_slid)[0]
+        .event_s
+        .expect("slide seen");
+    assert!(e > 3.004 - 1e-9 && e <= 3.005 + 1e-9, "{e}");
+    // A tilt at 0.01 rad/s from 1 s passes 0.002 rad at 1.2 s.
     let tilt = track(0.0, 2.0, |t| {
         sample(t, 0.0, 0.01 * (t - 1.0).max(0.0), 0.0, 100.0)
     });
@@ -419,8 +435,12 @@ fn an_object_settling_back_after_a_probe_tipped_it_is_not_a_tilt() {
 
 #[test]
 fn lift_is_the_floor_letting_go_and_still_has_no_event() {
-    // The floor reaction falls from 10 N at 1 N/s from t = 1 s: under 1 % (0.1 N) after 10.9 s.
-    assert_eq!(LIFT_EVENT_FLOOR_FRACTION, 0.01);
+    // The floor reaction falls from 10 N at 1 N/s from t = 1 s: its mean over the 10 ms from a
+    // sample on (LIFT_EVENT_WINDOW_S) is under 1 % (0.1 N) from 10.895 s.
+    assert_eq!(
+        (LIFT_EVENT_FLOOR_FRACTION, LIFT_EVENT_WINDOW_S),
+        (0.01, 0.01)
+    );
     let s = track(0.0, 12.0, |t| {
         sample(t, 0.0, 0.0, -3e-5, (10.0 - (t - 1.0).max(0.0)).max(0.0))
     });
@@ -429,7 +449,24 @@ fn lift_is_the_floor_letting_go_and_still_has_no_event() {
         &s,
     );
     let e = l[0].event_s.expect("lift seen");
-    assert!(e > 10.9 - 1e-9 && e <= 10.901 + 1e-9, "{e}");
+    assert!(e > 10.895 - 1e-9 && e <= 10.897 + 1e-9, "{e}");
+    // A tipped object resting on its far edge: the reaction swings with a 4 ms period around
+    // 2.5 N, dipping to 0.1 N (1 % of its 10 N start) once a period. Not a lift.
+    let rocking = track(0.0, 2.0, |t| {
+        let k = (t * 1000.0).round() as i64;
+        let f = if t < 0.5 {
+            10.0
+        } else if k % 4 == 0 {
+            0.05
+        } else {
+            3.3
+        };
+        sample(t, 0.0, 0.0, -3e-5, f)
+    });
+    assert_eq!(
+        spo_latencies(&[verdict("lifted", 0.0, 1.9)], &rocking)[0].event_s,
+        None
+    );
     assert_eq!(l[1].event, None);
     assert_eq!(l[1].latency_s, None);
     // A verdict before the event gives a negative latency; an event is looked for only up to

@@ -7,7 +7,10 @@
 //! - **behind** and **sideways**: likewise, tipping observed behind and to the left;
 //! - a lift near f_z,th (0.83 and 0.91 of it), once missed because the reaction crept up as the
 //!   ramp flattened; and the cardboard box of the catalog (0.91 f_z,th);
-//! - a low-friction slide (casters, μ 0.03), whose verdict came 0.20-0.26 s late.
+//! - a low-friction slide (casters, μ 0.03), whose verdict came 0.20-0.26 s late, and a heavy
+//!   slow one (18.6 kg on casters), 0.22 s late before the slide was tested at floor level;
+//! - a light, tall box the pull tips onto its far edge before it lifts, whose lift event was
+//!   once read from one sample of the edge's swinging floor reaction.
 //!
 //! Each runs `trees/decide.yaml` and checks the verdicts against statics (eqs. (13), (14),
 //! (21)), the simulator's ground truth (a "lifted" object left the floor; a "still" one never
@@ -163,6 +166,20 @@ fn a_low_friction_slide_is_decided_within_0_2_s() {
     assert!((0.0..=0.2).contains(&l), "slide latency {l} s");
 }
 
+#[test]
+fn a_slow_heavy_slide_on_casters_is_decided_within_0_2_s() {
+    // 18.6 kg at a 0.99 m grasp: it reached the grasp-level slide line (h β̇_th + ẋ_mrg) 0.22 s
+    // after the 0.5 mm mark, 0.37 s after it began to move at 1 mm/s (the event's onset);
+    // tested at floor level (push.yaml, `at: floor`) the verdict needs only ẋ_mrg: 0.10 s.
+    let j = decide("tests/objects/slide_heavy_on_casters.yaml");
+    assert_eq!(probe(&j, "leaving_floor")["verdict"], "still");
+    let ts = probe(&j, "tilt_slide");
+    assert_eq!(ts["verdict"], "slide", "{ts}");
+    assert_eq!(j["strategy"], "push");
+    let l = latency(ts);
+    assert!((0.0..=0.2).contains(&l), "slide latency {l} s");
+}
+
 /// An object too heavy to lift, which tips under the push: still, then `tilt` (pivot), and the
 /// verdict within 0.2 s of the tilt.
 fn check_tilts_under_push(file: &str) {
@@ -198,6 +215,14 @@ fn a_box_the_pull_tips_just_below_f_z_th_is_still() {
 }
 
 #[test]
+fn a_box_the_pull_tips_onto_its_far_edge_before_it_lifts_is_lifted_within_0_2_s_of_leaving() {
+    // The tipped box rests on its far edge's two corners, where the floor reaction swung with a
+    // 4 ms period between 0.15 and 3.7 N for 0.45 s before the edge let go: one sample under 1 %
+    // of the weight had counted as the lift (latency 0.545 s). The event now averages 10 ms.
+    check_lifted("tests/objects/lift_tipping_onto_far_edge.yaml");
+}
+
+#[test]
 fn a_lift_at_the_end_of_the_ramp_is_detected() {
     check_lifted("tests/objects/lift_at_ramp_end.yaml");
 }
@@ -206,5 +231,16 @@ fn a_lift_at_the_end_of_the_ramp_is_detected() {
 fn a_light_box_on_casters_that_the_grasp_already_carries_is_lifted() {
     // 1 kg: the grasp's own preload carries much of its weight, so the reaction, taken from
     // the wrist reading at the probe start, never follows the command; the hands rise freely.
-    decided_lifted("tests/objects/lift_light_on_casters.yaml");
+    // The decision only: when the floor lets go of this box (its reaction down to 7 of 10 N
+    // under the pull), the simulator's grasp springs bounce it (a 30 N floor spike, 8 ms off
+    // the floor, then the floor carries its whole weight again and the hands nothing), so there
+    // is no sustained lift for a latency to be timed against; the one-sample lift event of
+    // earlier sessions had counted the bounce (`haul::sim_world::LIFT_EVENT_WINDOW_S`). A
+    // defect of the explicit grasp spring on a 1 kg object (README, the sweep), not of the
+    // probe.
+    let j = decide("tests/objects/lift_light_on_casters.yaml");
+    let lf = probe(&j, "leaving_floor");
+    assert_eq!(lf["verdict"], "lifted", "{lf}");
+    assert_eq!(j["strategy"], "lift");
+    println!("physical event: {}", lf["event_s"]);
 }

@@ -82,3 +82,58 @@ fn missing_parameter_and_unknown_probe_are_errors() {
     let e = KeyMotionMatcher::new(&set(), "lasso", &params()).expect_err("no such probe");
     assert!(e.message.contains("no strategy"), "{e}");
 }
+
+/// One strategy whose rate pattern is taken at floor level (`at: floor`): a slide of the
+/// object's foot faster than 0.003 m/s, with β̇ within 0.01 rad/s of 0.
+fn floor_set() -> StrategySet {
+    let slide = "name: slide
+priority: 1
+key_motion:
+  probe: nudge
+  verdict: slid
+  rate: { v: [\">0.003\", \"*\", \"*\", 0, 0, \"*\"], epsilon: 0.01, at: floor }
+grasp: lowest
+motion: { cycles: 1, steps: [ { hold: { duration_s: 1.0 } } ] }
+";
+    StrategySet::new(vec![Strategy::from_yaml_str(slide, "slide").unwrap()]).unwrap()
+}
+
+#[test]
+fn an_at_floor_pattern_takes_the_tilt_out_of_the_grasp_rate() {
+    let h = 0.9;
+    let p = Params::from([("grasp_height".to_string(), h)]);
+    let m = KeyMotionMatcher::new(&floor_set(), "nudge", &p).unwrap();
+    let none = [None; 6];
+    // A tilt about a bottom edge at 0.008 rad/s moves the grasp at h β̇ = 0.0072 m/s: at the
+    // grasp that is over 0.003, at the floor it is 0 -> no slide.
+    let tilt = [Some(h * 0.008), None, None, None, Some(0.008), None];
+    assert!(m.verdict(&tilt, &none).is_none());
+    // The same tilt plus 0.004 m/s of slide: the foot moves at 0.004 -> slid.
+    let both = [Some(h * 0.008 + 0.004), None, None, None, Some(0.008), None];
+    assert_eq!(m.verdict(&both, &none).unwrap().candidate.verdict, "slid");
+    // A pure slide at 0.0035 m/s, just over the line.
+    let slide = [Some(0.0035), None, None, None, Some(0.0), None];
+    assert!(m.verdict(&slide, &none).is_some());
+    // A roll about x moves the grasp sideways by -h α̇; at the floor, y + h α̇ = 0: the
+    // pattern's y is "*" here, but the roll itself (0.02 > ε) rules the slide out.
+    let roll = [
+        Some(0.0035),
+        Some(-h * 0.02),
+        None,
+        Some(0.02),
+        Some(0.0),
+        None,
+    ];
+    assert!(m.verdict(&roll, &none).is_none());
+    // Without β observed the floor-level x is unknown: nothing observed on x, and the only
+    // other determined entry (α) unobserved -> no match.
+    let x_only = [Some(0.05), None, None, None, None, None];
+    assert!(m.verdict(&x_only, &none).is_none());
+}
+
+#[test]
+fn an_at_floor_pattern_needs_the_probe_to_give_the_grasp_height() {
+    let e = KeyMotionMatcher::new(&floor_set(), "nudge", &Params::new()).unwrap_err();
+    assert!(e.to_string().contains("at: floor"), "{e}");
+    assert!(e.to_string().contains("$grasp_height"), "{e}");
+}

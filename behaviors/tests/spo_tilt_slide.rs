@@ -11,9 +11,15 @@ const DT: f64 = 0.01; // tree tick, s
 const V_PUSH: f64 = 0.05; // quasi-static hand push speed, m/s
 const THETA_TH: f64 = 0.175; // paper Sec. III-D 3
 const X_MRG: f64 = 0.025; // paper Sec. III-D 3
-/// Encoder + IMU noise on the hand pose, amplitude (m, rad): well under the 0.4 mrad the
-/// detector's module doc allows.
-const NOISE: f64 = 2e-4;
+/// Noise on the hands' x, amplitude of a uniform draw, m: the sim's HRP-2-class encoder noise
+/// (1e-5 rad per joint) moves the hands by about 1e-5 m.
+const NOISE_X_M: f64 = 2e-5;
+/// Noise on θ_h, amplitude, rad: θ_h carries the grip's turn from one wrist torque reading per
+/// hand, σ ≈ 4e-5 rad with `--noise` (measured, `spo::leaving_floor`); ±7e-5 uniform has that σ.
+/// The floor-level slide test of push.yaml sees h θ̇_h's noise: at h = 1.2 m this is 6σ below
+/// ẋ_mrg (module doc of `spo::tilt_slide`). With the 2e-4 once used here (σ 1.2e-4) it was 2σ:
+/// a slide "seen" in a still object within the first second.
+const NOISE_THETA_RAD: f64 = 7e-5;
 
 fn thresholds(h: f64) -> TiltSlideThresholds {
     // The corrected eq. (20): the slide threshold sits the margin above the tilt line θ_th h.
@@ -38,7 +44,11 @@ fn run(h_for_thresholds: f64, t_end: f64, f: impl Fn(f64) -> (f64, f64)) -> Tilt
         let t = i as f64 * DT;
         let (x, th) = f(t);
         if let Some(v) = d
-            .update(t, 0.30 + x + noise.next(NOISE), th + noise.next(NOISE))
+            .update(
+                t,
+                0.30 + x + noise.next(NOISE_X_M),
+                th + noise.next(NOISE_THETA_RAD),
+            )
             .unwrap()
         {
             return v.clone();
@@ -82,8 +92,10 @@ fn tall_cupboard_grasped_high_tilts_and_the_height_term_matters() {
     let v = run(h, 5.0, tilting(h, t_e, V_PUSH));
     assert_eq!(v.verdict, "tilt");
     assert!(v.time_s - t_e <= 0.2, "latency {}", v.time_s - t_e);
-    // ...while a detector told the grasp is at 1 cm (ẋ_th = 0.0052 m/s) calls it "slide" during
-    // the window's ramp-up, before θ̇ passes β̇_th: the failure the scaling prevents.
+    // ...while a detector told the grasp is at 1 cm calls it "slide" during the window's
+    // ramp-up, before θ̇ passes β̇_th: at floor level (push.yaml) it takes only 0.01 θ̇_h of the
+    // hands' 0.05 m/s away, and the grasp-level line would be 0.0031 m/s. The height is what
+    // tells a tilt's hand motion from a slide's.
     let wrong = run(0.01, 5.0, tilting(h, t_e, V_PUSH));
     assert_eq!(wrong.verdict, "slide");
 }
@@ -122,7 +134,8 @@ fn slow_creeping_tilt_is_caught_by_the_paper_thresholds() {
     assert_eq!(v.verdict, "tilt");
     assert!(v.by_displacement && !v.by_rate);
     let t_cross = t_e + THETA_TH / 0.005;
-    // Noise of 2e-4 rad at 0.005 rad/s shifts the crossing by at most 0.04 s, plus one tick.
+    // Noise of 7e-5 rad at 0.005 rad/s shifts the crossing by at most 0.014 s, plus one tick
+    // (the bound kept from the 2e-4 rad this test once used: 0.04 s).
     assert!(
         (v.time_s - t_cross).abs() <= 0.04 + DT + 1e-9,
         "{} vs {t_cross}",

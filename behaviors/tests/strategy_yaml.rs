@@ -1,7 +1,7 @@
 //! Strategy YAML: the shipped files load, and bad files give located errors.
 
 use haul_behaviors::strategy::{
-    AxisSpec, Entry, GraspRule, HullFeature, Step, Strategy, StrategySet, Value,
+    AxisSpec, Entry, GraspRule, HullFeature, Level, Step, Strategy, StrategySet, Value,
 };
 use std::path::Path;
 
@@ -28,10 +28,13 @@ fn shipped_strategies_load_in_paper_priority_order() {
         "lift"
     );
     assert!(set.get("tumble").unwrap().key_motion.is_none());
-    // Table I, push: (x_dot_th, *, 0, 0, 0, *).
+    // Table I, push: (x_dot_th, *, 0, 0, 0, *), tested at floor level, where x_dot_th is the
+    // margin xdot_mrg (spo::tilt_slide).
     let push = set.get("push").unwrap().key_motion.clone().unwrap();
-    let v = push.rate.unwrap().v;
-    assert_eq!(v[0], Entry::Greater(Value::Param("xdot_th".into())));
+    let rate = push.rate.unwrap();
+    assert_eq!(rate.at, Level::Floor);
+    let v = rate.v;
+    assert_eq!(v[0], Entry::Greater(Value::Param("xdot_mrg".into())));
     assert_eq!(v[1], Entry::DontCare);
     assert_eq!(v[2], Entry::Equal(Value::Number(0.0)));
     assert_eq!(v[5], Entry::DontCare);

@@ -115,10 +115,20 @@ pub fn build(record: &MissionRecord) -> Option<Figure> {
             stroke_px: 8,
         })
     };
+    // The slide is tested at floor level (push.yaml, `at: floor`): ẋ_h − h θ̇_h against ẋ_mrg;
+    // the grasp-level line ẋ_th = h β̇_th + ẋ_mrg is drawn for comparison.
+    let h_m = verdict_value(v, "grasp_height_m");
+    let floor_curve = h_m.map(|h| Curve {
+        label: format!("ẋ_h − h θ̇_h, at floor level (h = {h:.3} m)"),
+        points: slope_trace(&s, window_s, |x| x.hands_x_m - h * x.hands_pitch_rad),
+        color: RIGHT,
+        dashed: true,
+        stroke_px: STROKE_PX,
+    });
     let xdot_panel = Panel {
-        caption: format!("ẋ_h: slope of x_h over {window_s:.2} s"),
+        caption: format!("ẋ_h and the floor-level ẋ_h − h θ̇_h: slopes over {window_s:.2} s"),
         x_desc: "sim time t [s]".into(),
-        y_desc: "ẋ_h [m/s]".into(),
+        y_desc: "rate [m/s]".into(),
         curves: std::iter::once(Curve {
             label: "ẋ_h".into(),
             points: slope_trace(&s, window_s, |x| x.hands_x_m),
@@ -126,10 +136,17 @@ pub fn build(record: &MissionRecord) -> Option<Figure> {
             dashed: false,
             stroke_px: STROKE_PX,
         })
+        .chain(floor_curve)
         .chain(seen("xdot_m_s", "ẋ_h", "m/s"))
+        .chain(seen("xdot_floor_m_s", "ẋ_h − h θ̇_h", "m/s"))
         .collect(),
         hlines: rate_line("xdot_th_m_s", "ẋ_th", "m/s")
             .into_iter()
+            .chain(rate_line(
+                "xdot_mrg_m_s",
+                "ẋ_mrg (floor level, push.yaml)",
+                "m/s",
+            ))
             .collect(),
         vlines: vec![verdict_line.clone()],
         ..Panel::default()

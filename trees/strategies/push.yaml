@@ -7,8 +7,11 @@ key_motion:
   probe: tilt_slide
   verdict: slide
   # Table I: (x_dot_th, *, 0, 0, 0, *) with x_dot_th > eps. The probe observes x and beta only
-  # (eq. 16); the beta residual must stay below beta_dot_th (eq. 9).
-  rate: { v: [">$xdot_th", "*", 0, 0, 0, "*"], epsilon: "$betadot_th" }
+  # (eq. 16); the beta residual must stay below beta_dot_th (eq. 9). Taken at floor level
+  # (x_dot_h - h beta_dot_h): a tilt about a bottom edge does not move the object there, so the
+  # slide line needs only the margin xdot_mrg, not the h beta_dot_th a tilt adds at the grasp
+  # (xdot_th); a slow slide (heavy, on casters) is seen as soon as it moves xdot_mrg.
+  rate: { v: [">$xdot_mrg", "*", 0, 0, 0, "*"], epsilon: "$betadot_th", at: floor }
   # Sec. III-B 3: x_h > x_h,th while theta_h < theta_h,th.
   displacement: { v: [">$x_h_th", "*", "*", "*", "<$theta_h_th", "*"] }
 grasp: lowest                # Sec. III-D 2 / Fig. 6: pushing is more stable low

@@ -238,8 +238,12 @@ impl MissionContext {
         let cmd = self.controller.update(frame)?;
         let w = &self.controller.state().hand_wrench;
         self.hand_force_mean.push([w[0].force, w[1].force]);
-        self.record
-            .sample(self.controller.state(), &self.config.hand_convention);
+        let grip_pitch_rad = self.grip_turn_rad().y;
+        self.record.sample(
+            self.controller.state(),
+            &self.config.hand_convention,
+            grip_pitch_rad,
+        );
         Ok(cmd)
     }
 

@@ -20,8 +20,9 @@ pub struct SignalSample {
     pub target_force_n: [[f64; 3]; 2],
     /// Mean x of the two grasp frames, m.
     pub hands_x_m: f64,
-    /// Mean pitch of the two grasp frames about world y, rad (from the hands' yaw-free
-    /// pitch, see [`hand_pitch_rad`]).
+    /// The object's pitch as the hands see it, rad: the mean pitch of the two grasp frames about
+    /// world y (from the hands' yaw-free pitch, see [`hand_pitch_rad`]) plus the grip's turn
+    /// under the measured torque (`MissionContext::grip_turn_rad`), the tilt/slide probe's θ_h.
     pub hands_pitch_rad: f64,
     /// Balance and walking signals (the walking figures).
     pub balance: BalanceSample,
@@ -75,8 +76,14 @@ impl MissionRecord {
     /// whose signals change over tenths of a second).
     pub const SAMPLE_PERIOD_S: f64 = 0.01;
 
-    /// Records `state` if a sample period has passed since the last sample.
-    pub fn sample(&mut self, state: &ControllerState, convention: &HandConvention) {
+    /// Records `state` if a sample period has passed since the last sample; `grip_pitch_rad` is
+    /// the grip's turn about world y, rad.
+    pub fn sample(
+        &mut self,
+        state: &ControllerState,
+        convention: &HandConvention,
+        grip_pitch_rad: f64,
+    ) {
         if let Some(last) = self.samples.last()
             && state.time_s < last.time_s + Self::SAMPLE_PERIOD_S - 1e-9
         {
@@ -91,7 +98,8 @@ impl MissionRecord {
             hands_x_m: 0.5 * (p[0].translation.x + p[1].translation.x),
             hands_pitch_rad: 0.5
                 * (hand_pitch_rad(&p[0], &convention.hand_in_contact[0])
-                    + hand_pitch_rad(&p[1], &convention.hand_in_contact[1])),
+                    + hand_pitch_rad(&p[1], &convention.hand_in_contact[1]))
+                + grip_pitch_rad,
             balance: BalanceSample {
                 walking: state.walking,
                 zmp_ref_m: [state.zmp_ref_m.x, state.zmp_ref_m.y],

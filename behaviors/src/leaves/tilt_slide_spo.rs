@@ -245,8 +245,17 @@ impl TiltSlideSpo {
                 ("grasp_height_m".into(), run.thresholds.grasp_height_m),
                 ("by_rate".into(), f64::from(u8::from(v.by_rate))),
                 // The rate test of Table I, as it decided (Fig. 11 draws it): the slopes at
-                // the verdict and their thresholds, ẋ_th = h β̇_th + ẋ_mrg (spo::tilt_slide).
+                // the verdict and their thresholds, ẋ_th = h β̇_th + ẋ_mrg at the grasp and
+                // ẋ_mrg at floor level, where ẋ_h − h θ̇_h is compared (spo::tilt_slide).
                 ("xdot_m_s".into(), v.xdot_m_s.unwrap_or(f64::NAN)),
+                (
+                    "xdot_floor_m_s".into(),
+                    match (v.xdot_m_s, v.thetadot_rad_s) {
+                        (Some(xd), Some(thd)) => xd - run.thresholds.grasp_height_m * thd,
+                        _ => f64::NAN,
+                    },
+                ),
+                ("xdot_mrg_m_s".into(), m.config.tilt_slide.xdot_mrg_m_s),
                 (
                     "thetadot_rad_s".into(),
                     v.thetadot_rad_s.unwrap_or(f64::NAN),

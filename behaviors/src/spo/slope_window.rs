@@ -51,6 +51,11 @@ impl SlopeWindow {
         self.samples.len() >= 3 && self.span_s() >= 0.5 * self.length_s
     }
 
+    /// Whether the samples span the whole window length (up to rounding of the sample times).
+    pub fn full(&self) -> bool {
+        self.span_s() >= self.length_s * (1.0 - 1e-6)
+    }
+
     /// Least-squares slope, value units per second; `None` until [`SlopeWindow::ready`].
     pub fn slope(&self) -> Option<f64> {
         if !self.ready() {

@@ -14,13 +14,21 @@
 //! The verdict is the first strategy, in priority order, matched by either (eq. 9); its label
 //! (`slide`, `tilt`) comes from the YAML. [`TiltSlideDetector::end_of_probe`] gives `still`.
 //!
-//! # Rate thresholds, and why the slide threshold grows with the grasp height
+//! # Rate thresholds: the slide is tested at floor level
 //! A tilting object moves the hands by ẋ_h = h θ̇_h (eq. 18 differentiated, h the grasp
 //! height above the floor), so a slide test `ẋ_h > ẋ_th` with `|θ̇_h| < β̇_th` would call a
-//! tilting object "slide" whenever h β̇ > ẋ_th while β̇ < β̇_th. Setting, as eq. (20) does for
-//! displacements, `ẋ_th = h β̇_th + ẋ_mrg` puts the slide threshold above the tilt line by a
-//! margin: a pure tilt then satisfies `ẋ_h > ẋ_th` only if θ̇_h > β̇_th + ẋ_mrg/h, which the
-//! slide pattern excludes. Both are parameters given to the YAML.
+//! tilting object "slide" whenever h β̇ > ẋ_th while β̇ < β̇_th. Two ways out, both given to the
+//! YAML as parameters:
+//! * at the grasp, `ẋ_th = h β̇_th + ẋ_mrg` (`$xdot_th`, as eq. (20) does for displacements)
+//!   puts the slide threshold above the tilt line by a margin: a pure tilt satisfies
+//!   `ẋ_h > ẋ_th` only if θ̇_h > β̇_th + ẋ_mrg/h, which the slide pattern excludes;
+//! * at floor level (`at: floor`, `strategy::key_motion`), `ẋ_h − h θ̇_h > ẋ_mrg`
+//!   (`$xdot_mrg`): the tilt's own part is taken away rather than allowed for, so a pure tilt
+//!   never crosses it, and a slide with θ̇_h ≈ 0 is seen once it moves at ẋ_mrg instead of
+//!   h β̇_th + ẋ_mrg (0.003 against 0.0125 m/s at a 0.95 m grasp). `push.yaml` tests this way:
+//!   in the 500-box sweep of issue 12 the slide verdict came 0.20-0.23 s after the slide began
+//!   for ten heavy or castered boxes, which accelerate at 0.03-0.05 m/s² and reach h β̇_th
+//!   only 0.15-0.2 s after they move.
 //!
 //! # Latency
 //! With the post-onset rate above its threshold, the slope test fires at most one window after
@@ -29,13 +37,18 @@
 //!
 //! # Noise
 //! The LS slope over N samples spanning W has standard deviation σ √(12/N) / W; with W = 0.1 s
-//! and N = 10 that is 11 σ, so β̇_th = 0.01 rad/s stays 5 σ above noise for σ_θ ≤ 0.2 mrad
-//! (the sim's encoders are noise-free by default; with its seeded noise on, see haul-sim).
+//! and N = 10 that is 11 σ, so β̇_th = 0.01 rad/s stays 5 σ above noise for σ_θ ≤ 0.2 mrad.
+//! The floor-level slide test (`at: floor`) compares ẋ_h − h θ̇_h with ẋ_mrg = 0.003 m/s, so it
+//! needs √(σ_x² + h² σ_θ²) ≤ 5.5e-5 (m) for 5 σ: σ_θ ≤ 4.6e-5 rad at a 1.2 m grasp. The sim's
+//! HRP-2-class noise (`--noise`) gives σ_x ≈ 1e-5 m and σ_θ ≈ 4e-5 rad (θ_h includes the grip's
+//! turn from one wrist torque reading per hand). The rates are used only once the window is
+//! full (11 samples): over its first half the slope's noise is 2.5 times larger. With the
+//! grasp-level test (`$xdot_th`) the budget is the 0.2 mrad above.
 
 use super::error::{SpoError, check_sample};
 use super::key_motion_matcher::KeyMotionMatcher;
 use super::slope_window::SlopeWindow;
-use crate::strategy::{Params, StrategySet};
+use crate::strategy::{GRASP_HEIGHT_PARAM, Params, StrategySet};
 
 /// Probe name in strategy YAML.
 pub const PROBE: &str = "tilt_slide";
@@ -63,6 +76,30 @@ impl Default for TiltSlideConfig {
             xdot_mrg_m_s: 0.003,
         }
     }
+}
+
+/// The `$parameters` of a tilt/slide key motion (module doc), from the robot model and the
+/// operator settings only: `x_h_th` (m) and `theta_h_th` (rad) of eq. (20), `betadot_th`
+/// (rad/s), `xdot_mrg` (m/s), `xdot_th = h β̇_th + ẋ_mrg` (m/s, the slide line at the grasp)
+/// and `grasp_height` (h, m, for `at: floor` patterns).
+pub fn rate_params(
+    x_h_th_m: f64,
+    theta_h_th_rad: f64,
+    config: &TiltSlideConfig,
+    grasp_height_m: f64,
+) -> Params {
+    let mut p = Params::new();
+    p.insert("x_h_th".into(), x_h_th_m);
+    p.insert("theta_h_th".into(), theta_h_th_rad);
+    p.insert("betadot_th".into(), config.betadot_th_rad_s);
+    p.insert("xdot_mrg".into(), config.xdot_mrg_m_s);
+    // The slide rate threshold at the grasp sits above the tilt line ẋ_h = h θ̇_h (module doc).
+    p.insert(
+        "xdot_th".into(),
+        grasp_height_m * config.betadot_th_rad_s + config.xdot_mrg_m_s,
+    );
+    p.insert(GRASP_HEIGHT_PARAM.into(), grasp_height_m);
+    p
 }
 
 /// The thresholds from the robot model and the grasp, for one probe.
@@ -131,14 +168,7 @@ impl TiltSlideDetector {
                 format!("thresholds {th:?} must be positive"),
             ));
         }
-        let mut params = Params::new();
-        params.insert("x_h_th".into(), th.x_h_th_m);
-        params.insert("theta_h_th".into(), th.theta_h_th_rad);
-        params.insert("betadot_th".into(), config.betadot_th_rad_s);
-        params.insert(
-            "xdot_th".into(),
-            th.grasp_height_m * config.betadot_th_rad_s + config.xdot_mrg_m_s,
-        );
+        let params = rate_params(th.x_h_th_m, th.theta_h_th_rad, &config, th.grasp_height_m);
         let matcher = KeyMotionMatcher::new(set, PROBE, &params)
             .map_err(|e| SpoError::new(PROBE, e.to_string()))?;
         Ok(TiltSlideDetector {
@@ -172,7 +202,16 @@ impl TiltSlideDetector {
         self.last = Some((t_s, dx, dth));
         self.x_win.push(t_s, dx);
         self.th_win.push(t_s, dth);
-        let (xd, thd) = (self.x_win.slope(), self.th_win.slope());
+        // The rates only over a whole window: over its first half (ready, 6 samples) the slope's
+        // noise is 2.5 times that of a full one (σ √(12/N) / W), and with the sim's HRP-2-class
+        // noise the floor-level rate ẋ_h − h θ̇_h crossed ẋ_mrg there on two tipping boxes of
+        // the 500-box sweep, 0.05 s into the push. No motion the push causes starts that early.
+        let full = self.x_win.full() && self.th_win.full();
+        let (xd, thd) = if full {
+            (self.x_win.slope(), self.th_win.slope())
+        } else {
+            (None, None)
+        };
         let rate = [xd, None, None, None, thd, None];
         let disp = [Some(dx), None, None, None, Some(dth), None];
         if let Some(m) = self.matcher.verdict(&rate, &disp) {

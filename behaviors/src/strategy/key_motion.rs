@@ -23,6 +23,16 @@
 //! observed `>`/`<` entry holds, and (c) the Euclidean norm of the observed equality residuals
 //! is below ε, eq. (9) restricted to the determined, observed entries. A non-finite measurement
 //! never matches.
+//!
+//! # Where the linear components are taken (`at`)
+//! A probe measures the object's motion at the grasp, h above the floor (its `$grasp_height`
+//! parameter, m). `at: grasp` (the default) matches that. `at: floor` matches the motion of the
+//! object's point below the grasp at floor level: for a rigid object turning by (α̇, β̇) that
+//! point moves at `ẋ_h − h β̇` and `ẏ_h + h α̇` (ω × r with r = (0, 0, h), right-handed, z up;
+//! first order in the angles for displacements). An object tipping about a bottom edge does not
+//! move there at all (the edge is its axis), and a sliding one moves there as at the grasp, so
+//! a slide tested at floor level needs no allowance for a tilt (`trees/strategies/push.yaml`).
+//! A linear component whose rotation partner is unobserved is unobserved at floor level.
 
 use serde::Deserialize;
 use serde::de::{self, Deserializer, Visitor};
@@ -177,7 +187,24 @@ struct RawPattern {
     v: [Entry; 6],
     #[serde(default)]
     epsilon: Option<Value>,
+    #[serde(default)]
+    at: Level,
 }
+
+/// Where a pattern's linear components are taken (module doc, "Where the linear components are
+/// taken").
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Level {
+    /// At the grasp, as the probe measures (default).
+    #[default]
+    Grasp,
+    /// At floor level below the grasp: `ẋ − h β̇`, `ẏ + h α̇`, with h = `$grasp_height`.
+    Floor,
+}
+
+/// Parameter a probe binds to the grasp height above the floor, m; `at: floor` patterns need it.
+pub const GRASP_HEIGHT_PARAM: &str = "grasp_height";
 
 /// A key-motion pattern: six entries and the ε of eq. (9).
 #[derive(Clone, Debug, PartialEq, Deserialize)]
@@ -187,6 +214,8 @@ pub struct Pattern {
     pub v: [Entry; 6],
     /// ε of eq. (9); present whenever an entry is an equality.
     pub epsilon: Option<Value>,
+    /// Where the linear components are taken (default: at the grasp).
+    pub at: Level,
 }
 
 impl TryFrom<RawPattern> for Pattern {
@@ -207,6 +236,7 @@ impl TryFrom<RawPattern> for Pattern {
         Ok(Pattern {
             v: r.v,
             epsilon: r.epsilon,
+            at: r.at,
         })
     }
 }
@@ -219,6 +249,8 @@ pub type Measured = [Option<f64>; 6];
 pub struct ResolvedPattern {
     entries: [ResolvedEntry; 6],
     epsilon: f64,
+    /// Grasp height above the floor, m, for an `at: floor` pattern.
+    floor_lever_m: Option<f64>,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -249,13 +281,29 @@ impl Pattern {
         if epsilon <= 0.0 {
             return Err(format!("epsilon {epsilon} must be positive"));
         }
-        Ok(ResolvedPattern { entries, epsilon })
+        let floor_lever_m = match self.at {
+            Level::Grasp => None,
+            Level::Floor => Some(
+                Value::Param(GRASP_HEIGHT_PARAM.into())
+                    .resolve(params)
+                    .map_err(|m| format!("at: floor: {m} (the probe gives no grasp height)"))?,
+            ),
+        };
+        Ok(ResolvedPattern {
+            entries,
+            epsilon,
+            floor_lever_m,
+        })
     }
 }
 
 impl ResolvedPattern {
     /// Whether the measured motion matches, in the sense of the module doc (eq. 9).
     pub fn matches(&self, m: &Measured) -> bool {
+        let m = match self.floor_lever_m {
+            None => *m,
+            Some(h) => at_floor(m, h),
+        };
         let mut observed_any = false;
         let mut residual2 = 0.0;
         for (e, v) in self.entries.iter().zip(m.iter()) {
@@ -284,6 +332,16 @@ impl ResolvedPattern {
         }
         observed_any && residual2.sqrt() < self.epsilon
     }
+}
+
+/// The motion `m` measured at the grasp, h_m above the floor, moved to floor level below it
+/// (module doc): `x − h β`, `y + h α`; a linear component whose rotation is unobserved becomes
+/// unobserved.
+fn at_floor(m: &Measured, h_m: f64) -> Measured {
+    let mut f = *m;
+    f[0] = m[0].zip(m[4]).map(|(x, beta)| x - h_m * beta);
+    f[1] = m[1].zip(m[3]).map(|(y, alpha)| y + h_m * alpha);
+    f
 }
 
 /// A strategy's key motion: the rate pattern of eqs. (6)-(9) and Tables I-II, optionally a

@@ -17,7 +17,9 @@ pub mod trajectory;
 pub use error::StrategyError;
 pub use geometric_calculator::{HandConvention, hand_poses};
 pub use grasp_select::select_grasp;
-pub use key_motion::{Entry, KeyMotion, Measured, Params, Pattern, ResolvedPattern, Value};
+pub use key_motion::{
+    Entry, GRASP_HEIGHT_PARAM, KeyMotion, Level, Measured, Params, Pattern, ResolvedPattern, Value,
+};
 pub use primitive::{AxisSpec, HullFeature, MotionSpec, Step, TranslateFrame, Walk, WalkTarget};
 pub use spec::{GraspRule, HandsSpec, Strategy, StrategySet};
 pub use trajectory::{MotionPlan, PoseSample, min_jerk, min_jerk_rate, pose_vector};

@@ -41,8 +41,9 @@
 //!
 //! # Parameters bound for `$name` entries
 //! From the robot model and operator settings, never the object's physics: `x_h_th`, `theta_h_th` (eq. 20 at the measured grasp height), `betadot_th` and
-//! `xdot_th = h β̇_th + ẋ_mrg` (`MissionConfig::tilt_slide`, see `spo::tilt_slide`), and
-//! `f_push_n`, the force per hand the probe ramps to.
+//! `xdot_mrg`, `xdot_th = h β̇_th + ẋ_mrg` (`MissionConfig::tilt_slide`, see `spo::tilt_slide`),
+//! `grasp_height` (h, m, for `at: floor` patterns), and `f_push_n`, the force per hand the probe
+//! ramps to.
 
 use std::rc::Rc;
 

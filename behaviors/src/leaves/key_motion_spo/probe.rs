@@ -122,14 +122,11 @@ pub fn probe_params(
     grasp_height_m: f64,
     f_push_n: f64,
 ) -> Params {
-    let mut p = Params::new();
-    p.insert("x_h_th".into(), th.x_threshold_m);
-    p.insert("theta_h_th".into(), th.theta_threshold_rad);
-    p.insert("betadot_th".into(), config.betadot_th_rad_s);
-    // The slide rate threshold sits above the tilt line ẋ_h = h θ̇_h (spo::tilt_slide doc).
-    p.insert(
-        "xdot_th".into(),
-        grasp_height_m * config.betadot_th_rad_s + config.xdot_mrg_m_s,
+    let mut p = crate::spo::tilt_slide::rate_params(
+        th.x_threshold_m,
+        th.theta_threshold_rad,
+        config,
+        grasp_height_m,
     );
     p.insert("f_push_n".into(), f_push_n);
     p
