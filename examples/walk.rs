@@ -11,7 +11,8 @@
 //! hands each walk to preview control S seconds before its first weight shift
 //! (`GaitParams::plan_ahead_s`, default 0; 1.0 removes the rocking at the start of a walk);
 //! `--upright-waist W` weighs the waist-upright rows of the IK W while walking
-//! (`IkConfig::walking_waist_weight`).
+//! (`IkConfig::walking_waist_weight`); `--zmp-feedback KP,KX` turns on ZMP feedback on the CoM
+//! command with gains k_zmp = KP and k_com = KX, 1/s (`gait::zmp_feedback`).
 //!
 //! Run from the workspace root: `cargo run --release --example walk -- --forward 2 --turn 90`.
 
@@ -27,6 +28,7 @@ fn parse() -> Result<WalkTrial, String> {
         push_n: 0.0,
         plan_ahead_s: None,
         walking_waist_weight: None,
+        zmp_feedback: None,
     };
     let mut it = std::env::args().skip(1);
     let num = |v: Option<String>, what: &str| -> Result<f64, String> {
@@ -45,6 +47,14 @@ fn parse() -> Result<WalkTrial, String> {
             "--plan-ahead" => a.plan_ahead_s = Some(num(it.next(), "--plan-ahead")?.max(0.0)),
             "--upright-waist" => {
                 a.walking_waist_weight = Some(num(it.next(), "--upright-waist")?.max(0.0))
+            }
+            "--zmp-feedback" => {
+                let v = it.next().ok_or("--zmp-feedback needs KP,KX")?;
+                let k: Vec<f64> = v.split(',').filter_map(|x| x.parse().ok()).collect();
+                match k[..] {
+                    [kp, kx] if kp.is_finite() && kx.is_finite() => a.zmp_feedback = Some((kp, kx)),
+                    _ => return Err(format!("bad --zmp-feedback {v}: expected KP,KX")),
+                }
             }
             other => return Err(format!("unknown argument {other}")),
         }
@@ -72,7 +82,7 @@ fn main() -> ExitCode {
         "{{\"x_m\": {:.4}, \"y_m\": {:.4}, \"yaw_rad\": {:.4}, \"forward_s\": {:.3}, \
          \"forward_speed_m_s\": {:.3}, \"steps\": {}, \"min_zmp_margin_conservative_m\": {:.4}, \
          \"min_zmp_margin_sole_m\": {:.4}, \"max_foot_slide_m\": {:.4}, \"fell\": {}, \
-         \"error\": {:?}, \"base_error_m\": {:.4}, \"base_error_rad\": {:.4}, \"sim_s\": {:.2}, \"wall_s\": {:.2}, \"rtf\": {:.2}}}",
+         \"error\": {:?}, \"base_error_m\": {:.4}, \"base_error_rad\": {:.4}, \"sim_s\": {:.2}, \"wall_s\": {:.2}, \"rtf\": {:.2}, \"worst_zmp\": {}}}",
         r.end.0,
         r.end.1,
         r.end.2,
@@ -88,7 +98,11 @@ fn main() -> ExitCode {
         r.base_error.1,
         r.sim_s,
         r.wall_s,
-        r.sim_s / r.wall_s
+        r.sim_s / r.wall_s,
+        r.meter.worst.map_or("null".to_string(), |(t, p)| format!(
+            "[{t:.3}, {:.4}, {:.4}]",
+            p.x, p.y
+        )),
     );
     if r.meter.fell {
         ExitCode::FAILURE

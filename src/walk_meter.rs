@@ -43,6 +43,9 @@ pub struct WalkMeter {
     pub max_slide_m: f64,
     /// Whether the robot fell (the simulator's rule).
     pub fell: bool,
+    /// Where the conservative margin was smallest: sim time, s, and the ZMP in the stance sole's
+    /// frame (x forward, y left, m; mirrored for the right foot).
+    pub worst: Option<(f64, Vector2<f64>)>,
     anchor: [Option<Vector2<f64>>; 2],
 }
 
@@ -53,6 +56,7 @@ impl Default for WalkMeter {
             min_margin_sole_m: f64::INFINITY,
             max_slide_m: 0.0,
             fell: false,
+            worst: None,
             anchor: [None, None],
         }
     }
@@ -83,6 +87,12 @@ impl WalkMeter {
             let z = z.xy();
             let c = margin_m(CONSERVATIVE_SOLE, &feet[i], i == 0, &z);
             let w = margin_m(WHOLE_SOLE, &feet[i], i == 0, &z);
+            if c < self.min_margin_conservative_m {
+                let l =
+                    feet[i].inverse_transform_point(&Point3::new(z.x, z.y, feet[i].translation.z));
+                let y = if i == 0 { l.y } else { -l.y };
+                self.worst = Some((gt.time_s, Vector2::new(l.x, y)));
+            }
             self.min_margin_conservative_m = self.min_margin_conservative_m.min(c);
             self.min_margin_sole_m = self.min_margin_sole_m.min(w);
         }

@@ -31,6 +31,9 @@ pub struct WalkTrial {
     pub plan_ahead_s: Option<f64>,
     /// `IkConfig::walking_waist_weight` for this walk (`None`: the default).
     pub walking_waist_weight: Option<f64>,
+    /// ZMP feedback on the CoM command (`ZmpFeedbackParams`): `None` the default, else on with
+    /// these gains `(k_zmp, k_com)`, 1/s.
+    pub zmp_feedback: Option<(f64, f64)>,
 }
 
 /// What the walk did (ground truth).
@@ -71,6 +74,11 @@ pub fn run_walk(root: &Path, trial: &WalkTrial) -> Result<WalkReport, String> {
     config.stabilizer.on = trial.stabilizer;
     if let Some(lead) = trial.plan_ahead_s {
         config.gait.plan_ahead_s = lead;
+    }
+    if let Some((k_zmp, k_com)) = trial.zmp_feedback {
+        config.zmp_feedback.on = true;
+        config.zmp_feedback.k_zmp_per_s = k_zmp;
+        config.zmp_feedback.k_com_per_s = k_com;
     }
     if trial.walking_waist_weight.is_some() {
         config.ik.walking_waist_weight = trial.walking_waist_weight;

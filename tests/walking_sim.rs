@@ -20,6 +20,7 @@ fn trial(turn_deg: f64, stabilizer: bool, push_n: f64) -> WalkTrial {
         push_n,
         plan_ahead_s: None,
         walking_waist_weight: None,
+        zmp_feedback: None,
     }
 }
 
@@ -80,6 +81,59 @@ fn a_walk_handed_to_preview_control_ahead_starts_without_rocking_onto_a_sole_edg
         a.min_margin_conservative_m >= o.min_margin_conservative_m + 0.003,
         "ahead {a:?} against at once {o:?}"
     );
+}
+
+/// The walk with ZMP feedback on the CoM command (`gait::zmp_feedback`, k_zmp 1.0 /s, k_com
+/// 4 /s) and handed to preview control 0.1 s ahead of its first weight shift.
+fn regulated(push_n: f64) -> WalkTrial {
+    WalkTrial {
+        plan_ahead_s: Some(0.1),
+        zmp_feedback: Some((1.0, 4.0)),
+        ..trial(90.0, false, push_n)
+    }
+}
+
+#[test]
+fn with_zmp_feedback_the_zmp_keeps_ten_millimetres_inside_the_stance_sole() {
+    // The margin: 10 mm inside FACTS.md's conservative polygon in single support. The
+    // plain walk's ZMP runs onto the toe before each landing and rocks onto the side edges as
+    // it starts (−11 mm); fed back into the CoM command, the error stays near the middle.
+    let r = run_walk(&common::root(), &regulated(0.0)).expect("walk runs");
+    assert_eq!(r.error, None);
+    assert!(!r.meter.fell, "fell");
+    let (x, y, yaw) = r.end;
+    assert!(
+        (x - FORWARD_M).abs() <= 0.05 && y.abs() <= 0.05,
+        "ended at ({x}, {y})"
+    );
+    assert!(
+        (yaw - std::f64::consts::FRAC_PI_2).abs() <= 0.05,
+        "yaw {yaw}"
+    );
+    assert!(FORWARD_M / r.forward_s >= 0.2, "{} s", r.forward_s);
+    assert!(r.meter.max_slide_m <= 0.005, "slid {}", r.meter.max_slide_m);
+    assert!(
+        r.meter.min_margin_conservative_m >= 0.010,
+        "margin {:.4} m at {:?}",
+        r.meter.min_margin_conservative_m,
+        r.meter.worst
+    );
+}
+
+#[test]
+fn with_zmp_feedback_a_120_newton_sideways_push_mid_walk_is_survived() {
+    // 120 N for 0.2 s on the waist: the plain walk falls (measured; it survives 100 N), the
+    // regulated one survives up to 130 N and falls at 150 N (README).
+    let r = run_walk(&common::root(), &regulated(120.0)).expect("walk runs");
+    assert_eq!(r.error, None);
+    assert!(!r.meter.fell, "fell");
+    let (x, y, _) = r.end;
+    assert!(
+        (x - FORWARD_M).abs() <= 0.05 && y.abs() <= 0.05,
+        "ended at ({x}, {y})"
+    );
+    let plain = run_walk(&common::root(), &trial(90.0, false, 120.0)).expect("walk runs");
+    println!("120 N without ZMP feedback: fell {}", plain.meter.fell);
 }
 
 #[test]

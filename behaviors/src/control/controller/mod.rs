@@ -23,7 +23,9 @@ use std::sync::Arc;
 use nalgebra::{Isometry3, Vector2, Vector3};
 
 use crate::control::force_estimator::{ForceEstimator, ForceEstimatorParams};
-use crate::control::gait::{GaitParams, Stabilizer, StabilizerParams, WalkPlan};
+use crate::control::gait::{
+    GaitParams, Stabilizer, StabilizerParams, WalkPlan, ZmpFeedback, ZmpFeedbackParams,
+};
 use crate::control::impedance::{HandImpedance, ImpedanceParams};
 use crate::control::motion_error::{MotionErrorDetector, MotionErrorParams, MotionEvent};
 use crate::control::pose_reference::PoseReference;
@@ -89,6 +91,8 @@ pub struct ControllerConfig {
     pub gait: GaitParams,
     /// The foot damping stabilizer, active while walking.
     pub stabilizer: StabilizerParams,
+    /// ZMP feedback on the CoM command (the CoM–ZMP regulator), active while walking.
+    pub zmp_feedback: ZmpFeedbackParams,
 }
 
 impl Default for ControllerConfig {
@@ -105,6 +109,7 @@ impl Default for ControllerConfig {
             force_ramp_lead_s: 1.0,
             gait: GaitParams::default(),
             stabilizer: StabilizerParams::default(),
+            zmp_feedback: ZmpFeedbackParams::default(),
         }
     }
 }
@@ -188,6 +193,7 @@ pub struct Controller {
     /// move with the middle frame, see `walking.rs`).
     carry_from: Option<Isometry3<f64>>,
     stabilizer: Stabilizer,
+    zmp_feedback: ZmpFeedback,
     /// Footsteps of the walks already over.
     steps_before_walk: usize,
     /// What carried walks have moved the hands' references by so far, world.
@@ -233,6 +239,7 @@ impl Controller {
         };
         config.gait.validate().map_err(ControlError::BadConfig)?;
         let stabilizer = Stabilizer::new(config.stabilizer);
+        let zmp_feedback = ZmpFeedback::new(config.zmp_feedback);
         let zmp = ZmpModifier::new(model.total_mass_kg())
             .map_err(|e| ControlError::BadConfig(format!("{e}")))?;
         Ok(Controller {
@@ -252,6 +259,7 @@ impl Controller {
             walk: None,
             carry_from: None,
             stabilizer,
+            zmp_feedback,
             steps_before_walk: 0,
             carried: Isometry3::identity(),
             model,

@@ -325,10 +325,16 @@ impl Controller {
             planned_feet
         };
         self.state.feet_target = feet;
+        // ZMP feedback on the CoM command while walking (`gait::zmp_feedback`); standing, its
+        // offset decays to zero.
+        let zmp_error_m = if walking { self.state.zmp_m } else { None };
+        let com_offset_m = self
+            .zmp_feedback
+            .update(self.config.dt_s, zmp_error_m, &gait_zmp_m);
         let ik_targets = IkTargets {
             hands: targets,
             feet,
-            com_xy_m: cart.com_m,
+            com_xy_m: cart.com_m + com_offset_m,
         };
         let report = run
             .ik

@@ -15,14 +15,17 @@
 //! * [`footstep`]: one footstep and the gait's timing and stride limits;
 //! * [`footstep_planner`]: footsteps from where the feet stand to a goal pose;
 //! * [`walk_plan`]: the walking pattern over time (ZMP reference, swing feet, support phase);
-//! * [`stabilizer`]: foot damping control of the measured ZMP towards the reference.
+//! * [`stabilizer`]: foot damping control of the measured ZMP towards the reference;
+//! * [`zmp_feedback`]: the CoM–ZMP regulator, ZMP feedback on the CoM command.
 
 pub mod footstep;
 pub mod footstep_planner;
 pub mod stabilizer;
 pub mod walk_plan;
+pub mod zmp_feedback;
 
 pub use footstep::{Footstep, GaitParams};
 pub use footstep_planner::{PlanError, plan_footsteps};
 pub use stabilizer::{Stabilizer, StabilizerParams};
 pub use walk_plan::{SupportPhase, WalkPlan};
+pub use zmp_feedback::{ZmpFeedback, ZmpFeedbackParams};
