@@ -17,6 +17,7 @@
 
 pub mod cli;
 pub mod data;
+pub mod physical_event;
 pub mod plot;
 pub mod precision;
 pub mod replay;

@@ -155,15 +155,21 @@ fn the_catalog_cardboard_box_is_lifted() {
     check_lifted("cardboard_box");
 }
 
+/// An object too heavy to lift that slides under the push: still, then `slide` (push), and
+/// the verdict within 0.2 s of the slide's onset.
+fn check_slides(file: &str) {
+    let j = decide(&format!("tests/objects/{file}.yaml"));
+    assert_eq!(probe(&j, "leaving_floor")["verdict"], "still", "{file}");
+    let ts = probe(&j, "tilt_slide");
+    assert_eq!(ts["verdict"], "slide", "{file}: {ts}");
+    assert_eq!(j["strategy"], "push", "{file}");
+    let l = latency(ts);
+    assert!((0.0..=0.2).contains(&l), "{file}: slide latency {l} s");
+}
+
 #[test]
 fn a_low_friction_slide_is_decided_within_0_2_s() {
-    let j = decide("tests/objects/slide_low_friction.yaml");
-    assert_eq!(probe(&j, "leaving_floor")["verdict"], "still");
-    let ts = probe(&j, "tilt_slide");
-    assert_eq!(ts["verdict"], "slide", "{ts}");
-    assert_eq!(j["strategy"], "push");
-    let l = latency(ts);
-    assert!((0.0..=0.2).contains(&l), "slide latency {l} s");
+    check_slides("slide_low_friction");
 }
 
 #[test]
@@ -171,13 +177,7 @@ fn a_slow_heavy_slide_on_casters_is_decided_within_0_2_s() {
     // 18.6 kg at a 0.99 m grasp: it reached the grasp-level slide line (h β̇_th + ẋ_mrg) 0.22 s
     // after the 0.5 mm mark, 0.37 s after it began to move at 1 mm/s (the event's onset);
     // tested at floor level (push.yaml, `at: floor`) the verdict needs only ẋ_mrg: 0.10 s.
-    let j = decide("tests/objects/slide_heavy_on_casters.yaml");
-    assert_eq!(probe(&j, "leaving_floor")["verdict"], "still");
-    let ts = probe(&j, "tilt_slide");
-    assert_eq!(ts["verdict"], "slide", "{ts}");
-    assert_eq!(j["strategy"], "push");
-    let l = latency(ts);
-    assert!((0.0..=0.2).contains(&l), "slide latency {l} s");
+    check_slides("slide_heavy_on_casters");
 }
 
 /// An object too heavy to lift, which tips under the push: still, then `tilt` (pivot), and the
