@@ -153,6 +153,45 @@ pub struct Args {
     /// see ../shared/hrp2/FACTS.md). Without it every sensor is exact. Needs --object.
     #[arg(long)]
     pub noise: bool,
+    /// Walk with ZMP feedback on the CoM command, gains k_zmp,k_com in 1/s (Choi's CoM–ZMP
+    /// regulator, behaviors/src/control/gait/zmp_feedback.rs; e.g. 1.0,4). Off by default: it
+    /// keeps the ZMP 10 mm inside the sole (with --plan-ahead 0.1), but some missions' re-grasps
+    /// after the approach miss with it (README, Walking).
+    #[arg(long, value_name = "KP,KX", value_parser = parse_zmp_feedback)]
+    pub zmp_feedback: Option<(f64, f64)>,
+    /// Hand every walk to preview control this long before its first weight shift, s (default
+    /// 0; 0.1 with --zmp-feedback removes the rocking at a walk's start, README, Walking).
+    #[arg(long, value_name = "SECONDS", value_parser = parse_plan_ahead)]
+    pub plan_ahead: Option<f64>,
+}
+
+/// `--zmp-feedback`: two finite gains > 0, `KP,KX`, 1/s.
+fn parse_zmp_feedback(s: &str) -> Result<(f64, f64), String> {
+    let k: Vec<Option<f64>> = s
+        .split(',')
+        .map(|x| {
+            x.trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite() && *v > 0.0)
+        })
+        .collect();
+    match k[..] {
+        [Some(kp), Some(kx)] => Ok((kp, kx)),
+        _ => Err(format!(
+            "expected two gains > 0 in 1/s, k_zmp,k_com (e.g. 1.0,4), got `{s}`"
+        )),
+    }
+}
+
+/// `--plan-ahead`: a finite number of seconds, 0 to 1.6 (the preview window).
+fn parse_plan_ahead(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() && (0.0..=1.6).contains(&v) => Ok(v),
+        _ => Err(format!(
+            "expected seconds from 0 to 1.6 (the preview window), e.g. 0.1, got `{s}`"
+        )),
+    }
 }
 
 /// `--max-time`: a finite number of seconds > 0.

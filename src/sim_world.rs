@@ -46,6 +46,8 @@ pub struct SimHook {
     root_source: Option<RootSource>,
     strategies_dir: PathBuf,
     noise: bool,
+    zmp_feedback: Option<(f64, f64)>,
+    plan_ahead_s: Option<f64>,
 }
 
 impl SimHook {
@@ -58,6 +60,8 @@ impl SimHook {
             root,
             root_source: None,
             noise: false,
+            zmp_feedback: None,
+            plan_ahead_s: None,
         }
     }
 
@@ -80,6 +84,19 @@ impl SimHook {
     /// run's seed ([`haul_sim::SensorNoise::hrp2_class`]; `bt-run --noise`).
     pub fn with_noise(mut self, on: bool) -> Self {
         self.noise = on;
+        self
+    }
+
+    /// Walks with ZMP feedback on the CoM command, gains `(k_zmp, k_com)` in 1/s
+    /// (`ZmpFeedbackParams`), and/or hands walks to preview control `plan_ahead_s` ahead
+    /// (`GaitParams::plan_ahead_s`); `None` keeps the controller's default.
+    pub fn with_walking(
+        mut self,
+        zmp_feedback: Option<(f64, f64)>,
+        plan_ahead_s: Option<f64>,
+    ) -> Self {
+        self.zmp_feedback = zmp_feedback;
+        self.plan_ahead_s = plan_ahead_s;
         self
     }
 
@@ -152,14 +169,19 @@ fn build(hook: &SimHook, object: Option<&str>, seed: u64) -> Result<SimWorld, St
         }
     };
     let strategies = hook.strategies()?.set;
-    let controller = Controller::new(
-        model,
-        ControllerConfig {
-            dt_s: robot.control_period_s(),
-            ..ControllerConfig::default()
-        },
-    )
-    .map_err(|e| e.to_string())?;
+    let mut control = ControllerConfig {
+        dt_s: robot.control_period_s(),
+        ..ControllerConfig::default()
+    };
+    if let Some((k_zmp, k_com)) = hook.zmp_feedback {
+        control.zmp_feedback.on = true;
+        control.zmp_feedback.k_zmp_per_s = k_zmp;
+        control.zmp_feedback.k_com_per_s = k_com;
+    }
+    if let Some(lead_s) = hook.plan_ahead_s {
+        control.gait.plan_ahead_s = lead_s;
+    }
+    let controller = Controller::new(model, control).map_err(|e| e.to_string())?;
     let mut ctx = MissionContext::new(
         controller,
         object_model,

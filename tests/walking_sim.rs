@@ -171,3 +171,32 @@ fn walk_yaml_runs_in_an_empty_world_and_reports_where_the_robot_got_to() {
     );
     assert_eq!(s["steps"], 18);
 }
+
+#[test]
+fn bt_run_walks_a_mission_tree_with_zmp_feedback_and_rejects_bad_gains() {
+    let s = common::bt_run_summary(&[
+        "trees/examples/walk.yaml",
+        "--zmp-feedback",
+        "1.0,4",
+        "--plan-ahead",
+        "0.1",
+        "--json",
+    ]);
+    assert_eq!(s["status"], "success", "{s}");
+    assert_eq!(s["fell"], false);
+    let dx = s["robot_displacement_m"][0].as_f64().unwrap();
+    assert!((dx - FORWARD_M).abs() <= 0.05, "waist moved {dx} m");
+    for (flag, value, says) in [
+        ("--zmp-feedback", "1.0", "two gains > 0"),
+        ("--zmp-feedback", "1.0,-4", "two gains > 0"),
+        ("--plan-ahead", "3", "from 0 to 1.6"),
+    ] {
+        let o = common::bt_run(&["trees/examples/walk.yaml", flag, value]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{flag} {value}: {err}");
+        assert!(
+            err.contains(flag) && err.contains(says),
+            "{flag} {value}: {err}"
+        );
+    }
+}

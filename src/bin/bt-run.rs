@@ -62,7 +62,9 @@ fn main() -> ExitCode {
             return ExitCode::from(2);
         }
     };
-    let mut hook = haul::sim_world::SimHook::for_data_root(&root).with_noise(args.noise);
+    let mut hook = haul::sim_world::SimHook::for_data_root(&root)
+        .with_noise(args.noise)
+        .with_walking(args.zmp_feedback, args.plan_ahead);
     if let Some(dir) = &args.strategies {
         if !dir.is_dir() {
             eprintln!("bt-run: --strategies `{}` is not a folder", dir.display());
