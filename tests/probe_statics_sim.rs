@@ -22,7 +22,14 @@ use common::{bt_run, root};
 use serde_json::Value;
 
 fn decide(object: &str) -> Value {
-    let o = bt_run(&["trees/decide.yaml", "--object", object, "--json"]);
+    decide_with(object, &[])
+}
+
+/// [`decide`] with more `bt-run` arguments.
+fn decide_with(object: &str, extra: &[&str]) -> Value {
+    let mut args = vec!["trees/decide.yaml", "--object", object, "--json"];
+    args.extend_from_slice(extra);
+    let o = bt_run(&args);
     let out = String::from_utf8_lossy(&o.stdout);
     let last = out.lines().last().unwrap_or("");
     serde_json::from_str(last).unwrap_or_else(|e| {
@@ -178,6 +185,27 @@ fn a_slow_heavy_slide_on_casters_is_decided_within_0_2_s() {
     // after the 0.5 mm mark, 0.37 s after it began to move at 1 mm/s (the event's onset);
     // tested at floor level (push.yaml, `at: floor`) the verdict needs only ẋ_mrg: 0.10 s.
     check_slides("slide_heavy_on_casters");
+}
+
+#[test]
+fn a_light_slide_with_noisy_wrist_sensors_is_decided_within_0_2_s() {
+    // With `--noise` at this seed (the sweep's per-object seed of index 226) the wrist sensors
+    // read offsets of up to 1 N per axis, about the box's whole friction (2.2 N). Without their
+    // calibration (`control::wrist_tare`) the impedance control moved the hands to cancel the
+    // offsets and dragged the box 9 mm (8 mm sideways) before the push, and the slide verdict
+    // came 1.14 s after the box began to move. The push probe pushes along x only: a box
+    // that moves sideways by more than 2 mm was moved by the offsets.
+    let file = "tests/objects/slide_light_on_casters.yaml";
+    let j = decide_with(file, &["--noise", "--seed", "12464122921415182987"]);
+    assert_eq!(probe(&j, "leaving_floor")["verdict"], "still", "{file}");
+    let ts = probe(&j, "tilt_slide");
+    assert_eq!(ts["verdict"], "slide", "{file}: {ts}");
+    let l = latency(ts);
+    assert!((0.0..=0.2).contains(&l), "{file}: slide latency {l} s");
+    let dy = j["object_displacement_m"][1]
+        .as_f64()
+        .expect("object displacement");
+    assert!(dy.abs() < 2e-3, "{file}: the box moved {dy} m sideways");
 }
 
 /// An object too heavy to lift, which tips under the push: still, then `tilt` (pivot), and the

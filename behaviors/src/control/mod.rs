@@ -12,4 +12,5 @@ pub mod preview_control;
 pub mod sensor_wrench;
 pub mod tilt_slide_threshold;
 pub mod whole_body_ik;
+pub mod wrist_tare;
 pub mod zmp_modification;

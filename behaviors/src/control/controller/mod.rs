@@ -4,7 +4,7 @@
 //! One period, in order:
 //! 1. base pose from the IMU and the encoders, feet assumed flat where they stand
 //!    ([`BaseEstimator`]); measured hand poses, hand wrenches (world frame, at the grasp frames)
-//!    and the measured ZMP;
+//!    (the wrist sensors' offsets removed, [`WristTare`]) and the measured ZMP;
 //! 2. the target-force estimator, eq. (29), where it is running;
 //! 3. each hand's reference `ξ_ref(t)` and, where impedance is on, eq. (27) on the force error;
 //! 4. ZMP modification, eq. (28): the ZMP reference for preview control that keeps the full ZMP
@@ -31,6 +31,7 @@ use crate::control::motion_error::{MotionErrorDetector, MotionErrorParams, Motio
 use crate::control::pose_reference::PoseReference;
 use crate::control::preview_control::{PreviewController, PreviewParams};
 use crate::control::whole_body_ik::{IkConfig, WholeBodyIk};
+use crate::control::wrist_tare::WristTare;
 use crate::control::zmp_modification::ZmpModifier;
 use crate::model::{BaseEstimator, FrameId, RobotModel};
 use crate::robot_io::{ForceSensor, GRASP_FRAMES, GripRequest, Side, Wrench};
@@ -194,6 +195,8 @@ pub struct Controller {
     carry_from: Option<Isometry3<f64>>,
     stabilizer: Stabilizer,
     zmp_feedback: ZmpFeedback,
+    /// The wrist sensors' offset calibration, over the run's first 0.2 s.
+    wrist_tare: WristTare,
     /// Footsteps of the walks already over.
     steps_before_walk: usize,
     /// What carried walks have moved the hands' references by so far, world.
@@ -260,6 +263,7 @@ impl Controller {
             carry_from: None,
             stabilizer,
             zmp_feedback,
+            wrist_tare: WristTare::new(),
             steps_before_walk: 0,
             carried: Isometry3::identity(),
             model,

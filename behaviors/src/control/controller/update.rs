@@ -172,11 +172,12 @@ impl Controller {
         let rel = run.base_estimator.relative();
         self.state.com_m = base.transform_point(&rel.com().into()).coords;
         let pose = |id| base * rel.frame_pose(id).unwrap_or_else(Isometry3::identity);
+        let wrist = self.wrist_tare.update(t, &frame.wrist, frame.holding);
         for i in 0..2 {
             let hand = pose(self.frames.grasp[i]);
             self.state.hand_pose[i] = hand;
             self.state.hand_wrench[i] = wrench_to_world(
-                &frame.wrist[i],
+                &wrist[i],
                 &pose(self.frames.wrist_ft[i]),
                 &hand.translation.vector,
             );
