@@ -70,6 +70,12 @@ pub struct Reach {
     /// The larger hand error before the last correction, m.
     last_error_m: Option<f64>,
     settled_since_s: Option<f64>,
+    /// Each hand's horizontal direction from its pre-grasp to its grasp pose (world), towards
+    /// its face, once the approach has begun.
+    approach_dir: [Option<nalgebra::Vector3<f64>>; 2],
+    /// Hands stopped on the face during the approach or a correction (left where they are,
+    /// not corrected again).
+    stopped: [bool; 2],
 }
 
 impl Reach {
@@ -77,7 +83,7 @@ impl Reach {
     pub fn spec() -> LeafSpec {
         LeafSpec {
             name: "reach",
-            doc: "Moves both hands to the pre-grasp, then the grasp pose of a grasp pair (whole-body IK checks reach), then corrects each hand's command by its measured error until within 1 mm (at most 3 times; a hand already pressing on something with over 8 N is left as it is).",
+            doc: "Moves both hands to the pre-grasp, then the grasp pose of a grasp pair (whole-body IK checks reach), then corrects each hand's command by its measured error until within 1 mm (at most 3 times; a hand already pressing on something with over 8 N is left as it is). The move to the grasp pose and the corrections are guarded: a hand that pushes on its face with over 8 N along its approach stops where it is.",
             kind: LeafKind::Action,
             ports: vec![
                 PortSpec::input("grasp", PortType::String, "grasp pair name of the object model, or {key}")
@@ -107,6 +113,8 @@ impl Reach {
             corrections: 0,
             last_error_m: None,
             settled_since_s: None,
+            approach_dir: [None, None],
+            stopped: [false, false],
         }))
     }
 
@@ -149,11 +157,31 @@ impl Leaf<MissionContext> for Reach {
         {
             return fail(ctx, "reach", format!("pre-grasp: {e}"));
         }
+        self.approach_dir = [None, None];
+        self.stopped = [false, false];
         self.phase = 1;
         Status::Running
     }
 
     fn on_running(&mut self, ctx: &mut TickCtx<'_, MissionContext>) -> Status {
+        // The approach is guarded: a hand that pushes on the face along its approach with more
+        // than CONTACT_FORCE_N stops where it is (measured on the bookshelf's re-grasp after
+        // its probes, unguarded: both palms pressed the side faces with 100-150 N and turned
+        // the bookshelf 23 mrad, so the left hand then missed its grasp point by 12 mm).
+        // So are the corrections after it (measured on the cupboard's re-grasp: a correction
+        // that moved both hands by their errors pressed them into the faces with 60-100 N).
+        let c = &mut ctx.user().controller;
+        for s in Side::BOTH {
+            let i = s.index();
+            if let Some(dir) = self.approach_dir[i]
+                && !self.stopped[i]
+                && !c.hand_settled(s)
+                && -c.state().hand_wrench[i].force.dot(&dir) > CONTACT_FORCE_N
+            {
+                c.hold_hand(s);
+                self.stopped[i] = true;
+            }
+        }
         let c = &ctx.user().controller;
         if !(c.hand_settled(Side::Left) && c.hand_settled(Side::Right)) {
             return Status::Running;
@@ -173,7 +201,7 @@ impl Leaf<MissionContext> for Reach {
             // is inside a face the belief put a little off (measured: 75 N on the speaker
             // cabinet's face when corrected anyway); the grasp's approach handles the rest.
             let error = [0, 1].map(|i| {
-                if wrench[i].force.norm() > CONTACT_FORCE_N {
+                if self.stopped[i] || wrench[i].force.norm() > CONTACT_FORCE_N {
                     nalgebra::Vector3::zeros()
                 } else {
                     measured[i].translation.vector - goal[i].translation.vector
@@ -207,7 +235,7 @@ impl Leaf<MissionContext> for Reach {
             (Err(e), _) => return fail(ctx, "reach", e),
             (_, Err(e)) => return fail(ctx, "reach", e.to_string()),
         };
-        let (grasp, _) = goals;
+        let (grasp, pre) = goals;
         if let Err(e) = ctx
             .user()
             .controller
@@ -215,6 +243,12 @@ impl Leaf<MissionContext> for Reach {
         {
             return fail(ctx, "reach", format!("grasp pose: {e}"));
         }
+        self.stopped = [false, false];
+        self.approach_dir = [0, 1].map(|i| {
+            let mut d = grasp[i].translation.vector - pre[i].translation.vector;
+            d.z = 0.0;
+            d.try_normalize(1e-6)
+        });
         self.grasp = Some((grasp, grasp));
         self.corrections = 0;
         self.last_error_m = None;
