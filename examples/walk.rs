@@ -12,7 +12,8 @@
 //! (`GaitParams::plan_ahead_s`, default 0; 1.0 removes the rocking at the start of a walk);
 //! `--upright-waist W` weighs the waist-upright rows of the IK W while walking
 //! (`IkConfig::walking_waist_weight`); `--zmp-feedback KP,KX` turns on ZMP feedback on the CoM
-//! command with gains k_zmp = KP and k_com = KX, 1/s (`gait::zmp_feedback`).
+//! command with gains k_zmp = KP and k_com = KX, 1/s (`gait::zmp_feedback`; `off`, the default,
+//! walks without it).
 //!
 //! Run from the workspace root: `cargo run --release --example walk -- --forward 2 --turn 90`.
 
@@ -49,12 +50,8 @@ fn parse() -> Result<WalkTrial, String> {
                 a.walking_waist_weight = Some(num(it.next(), "--upright-waist")?.max(0.0))
             }
             "--zmp-feedback" => {
-                let v = it.next().ok_or("--zmp-feedback needs KP,KX")?;
-                let k: Vec<f64> = v.split(',').filter_map(|x| x.parse().ok()).collect();
-                match k[..] {
-                    [kp, kx] if kp.is_finite() && kx.is_finite() => a.zmp_feedback = Some((kp, kx)),
-                    _ => return Err(format!("bad --zmp-feedback {v}: expected KP,KX")),
-                }
+                let v = it.next().ok_or("--zmp-feedback needs off or KP,KX")?;
+                a.zmp_feedback = Some(haul::cli::parse_zmp_feedback(&v)?);
             }
             other => return Err(format!("unknown argument {other}")),
         }

@@ -7,6 +7,7 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use clap::Parser;
+use haul_behaviors::control::gait::ZmpFeedbackParams;
 use haul_engine::{Loader, Registry, Status};
 
 use crate::plot::existing_figure_files;
@@ -153,20 +154,27 @@ pub struct Args {
     /// see ../shared/hrp2/FACTS.md). Without it every sensor is exact. Needs --object.
     #[arg(long)]
     pub noise: bool,
-    /// Walk with ZMP feedback on the CoM command, gains k_zmp,k_com in 1/s (Choi's CoM–ZMP
-    /// regulator, behaviors/src/control/gait/zmp_feedback.rs; e.g. 1.0,4). Off by default: it
-    /// keeps the ZMP 10 mm inside the sole (with --plan-ahead 0.1), but some missions' re-grasps
-    /// after the approach miss with it (README, Walking).
-    #[arg(long, value_name = "KP,KX", value_parser = parse_zmp_feedback)]
-    pub zmp_feedback: Option<(f64, f64)>,
+    /// ZMP feedback on the CoM command while walking (Choi's CoM–ZMP regulator,
+    /// behaviors/src/control/gait/zmp_feedback.rs): gains k_zmp,k_com in 1/s (e.g. 1.0,4), or
+    /// `off` (the default). With --plan-ahead 0.1 it keeps the ZMP 10 mm inside the sole and
+    /// survives a 120 N push, but a re-grasp after a motion error still misses with it
+    /// (README, Walking).
+    #[arg(long, value_name = "off|KP,KX", value_parser = parse_zmp_feedback)]
+    pub zmp_feedback: Option<ZmpFeedbackParams>,
     /// Hand every walk to preview control this long before its first weight shift, s (default
     /// 0; 0.1 with --zmp-feedback removes the rocking at a walk's start, README, Walking).
     #[arg(long, value_name = "SECONDS", value_parser = parse_plan_ahead)]
     pub plan_ahead: Option<f64>,
 }
 
-/// `--zmp-feedback`: two finite gains > 0, `KP,KX`, 1/s.
-fn parse_zmp_feedback(s: &str) -> Result<(f64, f64), String> {
+/// `--zmp-feedback`: `off`, or two finite gains > 0, `KP,KX`, 1/s (also `examples/walk`'s).
+pub fn parse_zmp_feedback(s: &str) -> Result<ZmpFeedbackParams, String> {
+    if s.trim() == "off" {
+        return Ok(ZmpFeedbackParams {
+            on: false,
+            ..ZmpFeedbackParams::default()
+        });
+    }
     let k: Vec<Option<f64>> = s
         .split(',')
         .map(|x| {
@@ -177,9 +185,14 @@ fn parse_zmp_feedback(s: &str) -> Result<(f64, f64), String> {
         })
         .collect();
     match k[..] {
-        [Some(kp), Some(kx)] => Ok((kp, kx)),
+        [Some(kp), Some(kx)] => Ok(ZmpFeedbackParams {
+            on: true,
+            k_zmp_per_s: kp,
+            k_com_per_s: kx,
+            ..ZmpFeedbackParams::default()
+        }),
         _ => Err(format!(
-            "expected two gains > 0 in 1/s, k_zmp,k_com (e.g. 1.0,4), got `{s}`"
+            "expected `off` or two gains > 0 in 1/s, k_zmp,k_com (e.g. 1.0,4), got `{s}`"
         )),
     }
 }

@@ -16,6 +16,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use haul_behaviors::control::controller::{Controller, ControllerConfig};
+use haul_behaviors::control::gait::ZmpFeedbackParams;
 use haul_behaviors::leaves::context::{MissionConfig, MissionContext};
 use haul_behaviors::model::RobotModel;
 use haul_behaviors::object_model::ObjectModel;
@@ -46,7 +47,7 @@ pub struct SimHook {
     root_source: Option<RootSource>,
     strategies_dir: PathBuf,
     noise: bool,
-    zmp_feedback: Option<(f64, f64)>,
+    zmp_feedback: Option<ZmpFeedbackParams>,
     plan_ahead_s: Option<f64>,
 }
 
@@ -87,12 +88,12 @@ impl SimHook {
         self
     }
 
-    /// Walks with ZMP feedback on the CoM command, gains `(k_zmp, k_com)` in 1/s
-    /// (`ZmpFeedbackParams`), and/or hands walks to preview control `plan_ahead_s` ahead
+    /// Walks with these settings of ZMP feedback on the CoM command (`ZmpFeedbackParams`, on
+    /// or off), and/or hands walks to preview control `plan_ahead_s` ahead
     /// (`GaitParams::plan_ahead_s`); `None` keeps the controller's default.
     pub fn with_walking(
         mut self,
-        zmp_feedback: Option<(f64, f64)>,
+        zmp_feedback: Option<ZmpFeedbackParams>,
         plan_ahead_s: Option<f64>,
     ) -> Self {
         self.zmp_feedback = zmp_feedback;
@@ -173,10 +174,8 @@ fn build(hook: &SimHook, object: Option<&str>, seed: u64) -> Result<SimWorld, St
         dt_s: robot.control_period_s(),
         ..ControllerConfig::default()
     };
-    if let Some((k_zmp, k_com)) = hook.zmp_feedback {
-        control.zmp_feedback.on = true;
-        control.zmp_feedback.k_zmp_per_s = k_zmp;
-        control.zmp_feedback.k_com_per_s = k_com;
+    if let Some(params) = hook.zmp_feedback {
+        control.zmp_feedback = params;
     }
     if let Some(lead_s) = hook.plan_ahead_s {
         control.gait.plan_ahead_s = lead_s;

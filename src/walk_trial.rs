@@ -6,6 +6,7 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use haul_behaviors::control::controller::{Controller, ControllerConfig};
+use haul_behaviors::control::gait::ZmpFeedbackParams;
 use haul_behaviors::control::gait::footstep_planner::{middle_frame, yaw_of};
 use haul_behaviors::model::RobotModel;
 use haul_behaviors::robot_io::Robot;
@@ -31,9 +32,8 @@ pub struct WalkTrial {
     pub plan_ahead_s: Option<f64>,
     /// `IkConfig::walking_waist_weight` for this walk (`None`: the default).
     pub walking_waist_weight: Option<f64>,
-    /// ZMP feedback on the CoM command (`ZmpFeedbackParams`): `None` the default, else on with
-    /// these gains `(k_zmp, k_com)`, 1/s.
-    pub zmp_feedback: Option<(f64, f64)>,
+    /// ZMP feedback on the CoM command (`ZmpFeedbackParams`, on or off): `None` the default.
+    pub zmp_feedback: Option<ZmpFeedbackParams>,
 }
 
 /// What the walk did (ground truth).
@@ -75,10 +75,8 @@ pub fn run_walk(root: &Path, trial: &WalkTrial) -> Result<WalkReport, String> {
     if let Some(lead) = trial.plan_ahead_s {
         config.gait.plan_ahead_s = lead;
     }
-    if let Some((k_zmp, k_com)) = trial.zmp_feedback {
-        config.zmp_feedback.on = true;
-        config.zmp_feedback.k_zmp_per_s = k_zmp;
-        config.zmp_feedback.k_com_per_s = k_com;
+    if let Some(params) = trial.zmp_feedback {
+        config.zmp_feedback = params;
     }
     if trial.walking_waist_weight.is_some() {
         config.ik.walking_waist_weight = trial.walking_waist_weight;

@@ -88,7 +88,7 @@ fn a_walk_handed_to_preview_control_ahead_starts_without_rocking_onto_a_sole_edg
 fn regulated(push_n: f64) -> WalkTrial {
     WalkTrial {
         plan_ahead_s: Some(0.1),
-        zmp_feedback: Some((1.0, 4.0)),
+        zmp_feedback: Some(haul::cli::parse_zmp_feedback("1.0,4").expect("gains parse")),
         ..trial(90.0, false, push_n)
     }
 }
@@ -189,6 +189,7 @@ fn bt_run_walks_a_mission_tree_with_zmp_feedback_and_rejects_bad_gains() {
     for (flag, value, says) in [
         ("--zmp-feedback", "1.0", "two gains > 0"),
         ("--zmp-feedback", "1.0,-4", "two gains > 0"),
+        ("--zmp-feedback", "on", "`off` or two gains"),
         ("--plan-ahead", "3", "from 0 to 1.6"),
     ] {
         let o = common::bt_run(&["trees/examples/walk.yaml", flag, value]);
