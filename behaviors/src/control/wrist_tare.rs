@@ -33,6 +33,9 @@ pub const TARE_CONTACT_FORCE_N: f64 = 4.0;
 /// ... or more torque than this, N·m (offsets up to 0.05 N·m per axis, noise σ 0.01 N·m).
 pub const TARE_CONTACT_TORQUE_NM: f64 = 0.2;
 
+/// A running sum of one hand's readings: force, N; torque, N·m; how many.
+type ReadingSum = (Vector3<f64>, Vector3<f64>, usize);
+
 /// The calibration of both wrist sensors, `[left, right]`.
 #[derive(Clone, Debug, Default)]
 pub struct WristTare {
@@ -40,7 +43,7 @@ pub struct WristTare {
     start_s: Option<f64>,
     /// Sum of each free hand's readings so far, and their count; `None` once a hand was found
     /// not free.
-    sums: [Option<(Vector3<f64>, Vector3<f64>, usize)>; 2],
+    sums: [Option<ReadingSum>; 2],
     /// The offsets, once the window is over.
     offsets: Option<[Wrench; 2]>,
 }
@@ -119,7 +122,7 @@ mod tests {
 
     /// A deterministic zero-mean "noise": alternating signs, so a window's mean is exact.
     fn wiggle(k: usize) -> f64 {
-        if k % 2 == 0 { 0.3 } else { -0.3 }
+        if k.is_multiple_of(2) { 0.3 } else { -0.3 }
     }
 
     #[test]

@@ -173,11 +173,11 @@ impl Controller {
         self.state.com_m = base.transform_point(&rel.com().into()).coords;
         let pose = |id| base * rel.frame_pose(id).unwrap_or_else(Isometry3::identity);
         let wrist = self.wrist_tare.update(t, &frame.wrist, frame.holding);
-        for i in 0..2 {
+        for (i, reading) in wrist.iter().enumerate() {
             let hand = pose(self.frames.grasp[i]);
             self.state.hand_pose[i] = hand;
             self.state.hand_wrench[i] = wrench_to_world(
-                &wrist[i],
+                reading,
                 &pose(self.frames.wrist_ft[i]),
                 &hand.translation.vector,
             );
