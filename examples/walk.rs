@@ -9,11 +9,11 @@
 //! `--stabilizer` walks with the foot damping stabilizer on; `--push N` pushes the waist
 //! sideways (+y) with N newtons for 0.2 s half way through the forward walk; `--plan-ahead S`
 //! hands each walk to preview control S seconds before its first weight shift
-//! (`GaitParams::plan_ahead_s`, default 0; 1.0 removes the rocking at the start of a walk);
+//! (`GaitParams::plan_ahead_s`, default 0.1, which removes the rocking at the start of a walk);
 //! `--upright-waist W` weighs the waist-upright rows of the IK W while walking
-//! (`IkConfig::walking_waist_weight`); `--zmp-feedback KP,KX` turns on ZMP feedback on the CoM
-//! command with gains k_zmp = KP and k_com = KX, 1/s (`gait::zmp_feedback`; `off`, the default,
-//! walks without it).
+//! (`IkConfig::walking_waist_weight`); `--zmp-feedback KP,KX` sets the gains of the ZMP
+//! feedback on the CoM command, k_zmp = KP and k_com = KX, 1/s (`gait::zmp_feedback`; on by
+//! default at 1.0,4), and `--zmp-feedback off` walks without it.
 //!
 //! Run from the workspace root: `cargo run --release --example walk -- --forward 2 --turn 90`.
 

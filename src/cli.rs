@@ -155,14 +155,14 @@ pub struct Args {
     #[arg(long)]
     pub noise: bool,
     /// ZMP feedback on the CoM command while walking (Choi's CoM–ZMP regulator,
-    /// behaviors/src/control/gait/zmp_feedback.rs): gains k_zmp,k_com in 1/s (e.g. 1.0,4), or
-    /// `off` (the default). With --plan-ahead 0.1 it keeps the ZMP 10 mm inside the sole and
-    /// survives a 120 N push, but a re-grasp after a motion error still misses with it
-    /// (README, Walking).
+    /// behaviors/src/control/gait/zmp_feedback.rs): `off`, or gains k_zmp,k_com in 1/s. On by
+    /// default at 1.0,4: with the default 0.1 s --plan-ahead it keeps the ZMP 10 mm inside the
+    /// sole and survives a 120 N push (README, Walking); `off` walks on the plan alone.
     #[arg(long, value_name = "off|KP,KX", value_parser = parse_zmp_feedback)]
     pub zmp_feedback: Option<ZmpFeedbackParams>,
     /// Hand every walk to preview control this long before its first weight shift, s (default
-    /// 0; 0.1 with --zmp-feedback removes the rocking at a walk's start, README, Walking).
+    /// 0.1, which removes the rocking at a walk's start; 0 hands it over as it starts,
+    /// README, Walking).
     #[arg(long, value_name = "SECONDS", value_parser = parse_plan_ahead)]
     pub plan_ahead: Option<f64>,
 }

@@ -1,10 +1,10 @@
 //! Walking alone, closed on the simulator (issue 13, "Walking alone" and "Disturbance while
 //! walking"); every number is the simulator's ground truth (`haul::walk_trial`).
 //!
-//! Tolerances: the issue's 0.05 m and 0.05 rad at the goal, 0.2 m/s average forward speed and
-//! 5 mm of foot slide in support. What the issue also asks and these walks do not reach (the
-//! ZMP 10 mm inside FACTS.md's conservative sole polygon in single support) is measured and
-//! reported in the README, not asserted.
+//! Tolerances: the issue's 0.05 m and 0.05 rad at the goal, 0.2 m/s average forward speed, 5 mm
+//! of foot slide in support, and the ZMP 10 mm inside FACTS.md's conservative sole polygon in
+//! single support. The default walk has ZMP feedback on the CoM command and hands each walk to
+//! preview control 0.1 s ahead; `plain` is the walk without either, for comparison.
 
 mod common;
 
@@ -21,6 +21,16 @@ fn trial(turn_deg: f64, stabilizer: bool, push_n: f64) -> WalkTrial {
         plan_ahead_s: None,
         walking_waist_weight: None,
         zmp_feedback: None,
+    }
+}
+
+/// [`trial`] without ZMP feedback and handed to preview control as it starts (the walk before
+/// the regulator, README, Walking).
+fn plain(turn_deg: f64, stabilizer: bool, push_n: f64) -> WalkTrial {
+    WalkTrial {
+        plan_ahead_s: Some(0.0),
+        zmp_feedback: Some(haul::cli::parse_zmp_feedback("off").expect("off parses")),
+        ..trial(turn_deg, stabilizer, push_n)
     }
 }
 
@@ -60,10 +70,11 @@ fn a_walk_handed_to_preview_control_ahead_starts_without_rocking_onto_a_sole_edg
     // other's (the whole-sole margin reaches 0: the sole tips). Handed over
     // `plan_ahead_s` = 1.0 s ahead (where the preview gains have fallen to 2.8 %), the ZMP
     // stays inside every supporting sole with margin, and the conservative margin improves.
-    let at_once = run_walk(&common::root(), &trial(0.0, false, 0.0)).expect("walk runs");
+    // Without ZMP feedback, which takes up most of the rocking itself.
+    let at_once = run_walk(&common::root(), &plain(0.0, false, 0.0)).expect("walk runs");
     let ahead = WalkTrial {
         plan_ahead_s: Some(1.0),
-        ..trial(0.0, false, 0.0)
+        ..plain(0.0, false, 0.0)
     };
     let ahead = run_walk(&common::root(), &ahead).expect("walk runs");
     assert!(!ahead.meter.fell && !at_once.meter.fell);
@@ -83,22 +94,13 @@ fn a_walk_handed_to_preview_control_ahead_starts_without_rocking_onto_a_sole_edg
     );
 }
 
-/// The walk with ZMP feedback on the CoM command (`gait::zmp_feedback`, k_zmp 1.0 /s, k_com
-/// 4 /s) and handed to preview control 0.1 s ahead of its first weight shift.
-fn regulated(push_n: f64) -> WalkTrial {
-    WalkTrial {
-        plan_ahead_s: Some(0.1),
-        zmp_feedback: Some(haul::cli::parse_zmp_feedback("1.0,4").expect("gains parse")),
-        ..trial(90.0, false, push_n)
-    }
-}
-
 #[test]
 fn with_zmp_feedback_the_zmp_keeps_ten_millimetres_inside_the_stance_sole() {
     // The issue's margin: 10 mm inside FACTS.md's conservative polygon in single support. The
     // plain walk's ZMP runs onto the toe before each landing and rocks onto the side edges as
-    // it starts (−11 mm); fed back into the CoM command, the error stays near the middle.
-    let r = run_walk(&common::root(), &regulated(0.0)).expect("walk runs");
+    // it starts (−11 mm); fed back into the CoM command (the default), the error stays near
+    // the middle.
+    let r = run_walk(&common::root(), &trial(90.0, false, 0.0)).expect("walk runs");
     assert_eq!(r.error, None);
     assert!(!r.meter.fell, "fell");
     let (x, y, yaw) = r.end;
@@ -124,7 +126,7 @@ fn with_zmp_feedback_the_zmp_keeps_ten_millimetres_inside_the_stance_sole() {
 fn with_zmp_feedback_a_120_newton_sideways_push_mid_walk_is_survived() {
     // 120 N for 0.2 s on the waist: the plain walk falls (measured; it survives 100 N), the
     // regulated one survives up to 130 N and falls at 150 N (README).
-    let r = run_walk(&common::root(), &regulated(120.0)).expect("walk runs");
+    let r = run_walk(&common::root(), &trial(90.0, false, 120.0)).expect("walk runs");
     assert_eq!(r.error, None);
     assert!(!r.meter.fell, "fell");
     let (x, y, _) = r.end;
@@ -132,7 +134,7 @@ fn with_zmp_feedback_a_120_newton_sideways_push_mid_walk_is_survived() {
         (x - FORWARD_M).abs() <= 0.05 && y.abs() <= 0.05,
         "ended at ({x}, {y})"
     );
-    let plain = run_walk(&common::root(), &trial(90.0, false, 120.0)).expect("walk runs");
+    let plain = run_walk(&common::root(), &plain(90.0, false, 120.0)).expect("walk runs");
     println!("120 N without ZMP feedback: fell {}", plain.meter.fell);
 }
 
@@ -173,13 +175,15 @@ fn walk_yaml_runs_in_an_empty_world_and_reports_where_the_robot_got_to() {
 }
 
 #[test]
-fn bt_run_walks_a_mission_tree_with_zmp_feedback_and_rejects_bad_gains() {
+fn bt_run_walks_a_mission_tree_without_zmp_feedback_and_rejects_bad_gains() {
+    // The default is on (walk_yaml_runs_in_an_empty_world...); `off` and `--plan-ahead 0` walk
+    // the plain walk.
     let s = common::bt_run_summary(&[
         "trees/examples/walk.yaml",
         "--zmp-feedback",
-        "1.0,4",
+        "off",
         "--plan-ahead",
-        "0.1",
+        "0",
         "--json",
     ]);
     assert_eq!(s["status"], "success", "{s}");

@@ -45,8 +45,11 @@ fn the_offset_is_capped_and_off_means_the_plan() {
         f.update(DT, Some(Vector2::new(1.0, -1.0)), &zmp_ref);
     }
     assert_eq!(f.offset_m(), Vector2::new(cap, -cap));
-    let mut off = ZmpFeedback::new(ZmpFeedbackParams::default());
-    assert!(!off.params().on, "off by default");
+    assert!(ZmpFeedbackParams::default().on, "on by default");
+    let mut off = ZmpFeedback::new(ZmpFeedbackParams {
+        on: false,
+        ..ZmpFeedbackParams::default()
+    });
     assert_eq!(
         off.update(DT, Some(Vector2::new(0.05, 0.0)), &zmp_ref),
         Vector2::zeros()

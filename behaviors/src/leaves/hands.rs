@@ -9,7 +9,7 @@ use haul_engine::{
 use crate::leaves::context::MissionContext;
 use crate::leaves::fail;
 use crate::leaves::geometry::{HandPair, grasp_and_pregrasp};
-use crate::leaves::grasp_approach::{CONTACT_FORCE_N, GraspApproach};
+use crate::leaves::grasp_approach::{CONTACT_FORCE_N, GraspApproach, SEARCH_S};
 use crate::robot_io::{GripRequest, Side};
 
 /// Sim time a gripper gets to report that it holds, or has let go, s.
@@ -294,7 +294,7 @@ impl Grip {
         LeafSpec {
             name: if close { "grasp" } else { "release" },
             doc: if close {
-                "Closes both grippers; a hand that does not catch at once moves on towards the other (approach_m, 1 cm/s) until it catches or presses the face with 8 N. Succeeds 0.5 s after both report holding, fails if they do not within 1 s after the approach."
+                "Closes both grippers; a hand that does not catch at once moves on towards the other (approach_m, 1 cm/s) until it catches or presses the face with 8 N; one that presses the face without catching slides along it, 12 mm to each side at 1 cm/s, until it catches. Succeeds 0.5 s after both report holding, fails if they do not within 1 s after the approach and the search."
             } else {
                 "Re-holds the hands where they are at the default impedance, ramps their target forces to zero (over 1 s, starting 1 s after the request; at once if already zero), lets them give way until each feels under 3 N (at most 1 s), then opens both grippers; succeeds when neither holds, fails 1 s after opening if one still does."
             },
@@ -458,7 +458,9 @@ impl Leaf<MissionContext> for Grip {
                     None => 0.0,
                 };
                 match GraspApproach::start(&mut ctx.user().controller, holding, allowance_m) {
-                    Ok((a, duration_s)) => self.approach = Some((a, GRIP_TIMEOUT_S + duration_s)),
+                    Ok((a, duration_s)) => {
+                        self.approach = Some((a, GRIP_TIMEOUT_S + duration_s + SEARCH_S))
+                    }
                     Err(e) => return fail(ctx, "grasp", e),
                 }
             }

@@ -52,10 +52,10 @@ pub struct GaitParams {
     /// from one sole's outer edge to the other's for about a second (measured,
     /// `examples/walk`). 1.0 s (the preview gains beyond 1.0 s of the 1.6 s window carry 2.8 %
     /// of their weight, `behaviors/tests/control_preview.rs`; the force ramps use the same
-    /// lead) removes that: the walk's ZMP margin goes from −11.0 to −7.1 mm. Default 0 all the
-    /// same, an experiment (`examples/walk --plan-ahead 1.0`): with 1.0 the cupboard's re-grasp
-    /// after the approach missed with both hands and the panel's pivot failed (measured, not
-    /// understood yet).
+    /// lead) removes that: the walk's ZMP margin goes from −11.0 to −7.1 mm. Default 0.1 s,
+    /// with the ZMP feedback on the CoM command ([`super::ZmpFeedbackParams`]): together they
+    /// keep the ZMP +38.8 mm inside the conservative sole polygon (0.1-0.6 s all give +34 to
+    /// +40 mm, README, Walking); the shorter lead costs each walk 0.1 s of standing.
     pub plan_ahead_s: f64,
     /// Swing-foot lift at mid-swing, m. Default 0.05.
     pub swing_height_m: f64,
@@ -82,7 +82,7 @@ impl Default for GaitParams {
             start_shift_s: 0.6,
             end_shift_s: 0.6,
             settle_s: 0.3,
-            plan_ahead_s: 0.0,
+            plan_ahead_s: 0.1,
             swing_height_m: 0.05,
             max_stride_m: 0.2,
             max_side_m: 0.1,
