@@ -125,7 +125,7 @@ fn with_zmp_feedback_the_zmp_keeps_ten_millimetres_inside_the_stance_sole() {
 #[test]
 fn with_zmp_feedback_a_120_newton_sideways_push_mid_walk_is_survived() {
     // 120 N for 0.2 s on the waist: the plain walk falls (measured; it survives 100 N), the
-    // regulated one survives up to 130 N and falls at 150 N (README).
+    // default (regulated) one survives up to 130 N and falls at 150 N (README).
     let r = run_walk(&common::root(), &trial(90.0, false, 120.0)).expect("walk runs");
     assert_eq!(r.error, None);
     assert!(!r.meter.fell, "fell");

@@ -37,7 +37,7 @@ pub const TARE_CONTACT_TORQUE_NM: f64 = 0.2;
 type ReadingSum = (Vector3<f64>, Vector3<f64>, usize);
 
 /// The calibration of both wrist sensors, `[left, right]`.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 pub struct WristTare {
     /// Time of the first reading, s.
     start_s: Option<f64>,
@@ -46,6 +46,13 @@ pub struct WristTare {
     sums: [Option<ReadingSum>; 2],
     /// The offsets, once the window is over.
     offsets: Option<[Wrench; 2]>,
+}
+
+impl Default for WristTare {
+    /// [`WristTare::new`]: both hands still to be calibrated.
+    fn default() -> Self {
+        Self::new()
+    }
 }
 
 impl WristTare {
@@ -88,22 +95,21 @@ impl WristTare {
             }
         }
         if time_s - start >= TARE_WINDOW_S {
-            self.offsets = Some(self.sums.map(|s| match s {
+            let off = self.sums.map(|s| match s {
                 Some((f, t, n)) if n > 0 => Wrench {
                     force: f / n as f64,
                     torque: t / n as f64,
                 },
                 _ => Wrench::default(),
-            }));
-            if let Some(off) = &self.offsets {
-                tracing::debug!(
-                    target: "haul_behaviors::control",
-                    t = time_s,
-                    left_n = ?off[0].force.as_slice(),
-                    right_n = ?off[1].force.as_slice(),
-                    "wrist sensors calibrated: offsets (sensor frames)"
-                );
-            }
+            });
+            tracing::debug!(
+                target: "haul_behaviors::control",
+                t = time_s,
+                left_n = ?off[0].force.as_slice(),
+                right_n = ?off[1].force.as_slice(),
+                "wrist sensors calibrated: offsets (sensor frames)"
+            );
+            self.offsets = Some(off);
         }
         *raw
     }

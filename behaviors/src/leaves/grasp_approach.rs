@@ -55,7 +55,8 @@ impl Search {
     /// [`SEARCH_AMPLITUDE_M`].
     const LEGS: [(f64, f64); 3] = [(1.0, 1.0), (-1.0, 2.0), (0.0, 1.0)];
 
-    /// Commands leg `self.leg` (false once the legs are over).
+    /// Commands leg `self.leg`; false once the legs are over or the controller refuses the
+    /// move (out of reach): the hand then stays where it is and the grasp times out as before.
     fn command(&self, c: &mut Controller, side: Side) -> bool {
         let Some(&(to, length)) = Self::LEGS.get(self.leg) else {
             return false;
