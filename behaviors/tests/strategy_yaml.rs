@@ -194,3 +194,43 @@ fn motion_options_default_off_and_parse() {
     assert!(e.message.contains("keep_headings"), "{e}");
     assert!(e.line_column.is_some(), "{e}");
 }
+
+#[test]
+fn a_stance_walk_may_be_left_out_within_a_distance_and_turn_and_only_a_stance_walk() {
+    use haul_behaviors::strategy::WalkTarget;
+    let walk = |w: &str| GOOD.replacen("    - hold: { duration_s: 0.5 }\n", w, 1);
+    let src = walk(
+        "    - walk: { to: stance, duration_s: 6.0, skip_within_m: 0.045, skip_within_rad: 0.05 }\n",
+    );
+    let s = Strategy::from_yaml_str(&src, "skip.yaml").expect("parses");
+    match s.motion.steps[3] {
+        Step::Walk(w) => {
+            assert_eq!(w.to, Some(WalkTarget::Stance));
+            assert_eq!((w.skip_within_m, w.skip_within_rad), (0.045, 0.05));
+        }
+        other => panic!("not a walk: {other:?}"),
+    }
+    // Without them a stance walk is always taken (0: nothing is within).
+    let s = Strategy::from_yaml_str(
+        &walk("    - walk: { to: stance, duration_s: 6.0 }\n"),
+        "w.yaml",
+    )
+    .expect("parses");
+    assert!(
+        matches!(s.motion.steps[3], Step::Walk(w) if w.skip_within_m == 0.0 && w.skip_within_rad == 0.0)
+    );
+    // Only a walk to the stance can be left out: a carried walk moves the object.
+    let e = Strategy::from_yaml_str(
+        &walk("    - walk: { to: goal, duration_s: 6.0, skip_within_m: 0.05 }\n"),
+        "bad.yaml",
+    )
+    .expect_err("must fail");
+    assert!(e.message.contains("`to: stance` only"), "{e}");
+    assert_eq!(e.line_column.map(|l| l.0), Some(14), "{e}");
+    let e = Strategy::from_yaml_str(
+        &walk("    - walk: { to: stance, duration_s: 6.0, skip_within_m: -0.05 }\n"),
+        "bad.yaml",
+    )
+    .expect_err("must fail");
+    assert!(e.message.contains("must not be negative"), "{e}");
+}

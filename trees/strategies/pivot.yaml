@@ -76,7 +76,15 @@ motion:
     # probing stance moved towards the object by the hands' farthest forward swing in a cycle
     # (the tip: grasp height x 0.03 rad), so that a cycle's farthest reach is where the probes
     # had the hands.
-    - walk: { to: stance, duration_s: 6.0 }
+    # The walk is left out while the stance is within 0.045 m and 0.05 rad of the feet (a cycle
+    # moves the object 0.02-0.03 m, so the robot walks every second or third cycle), unless the
+    # cycle is out of the arms' reach from where the feet stand: each walk costs ~4.9 s of
+    # simulated time (the 2 s ramp of the held force, then the steps) against a 2.7 s cycle.
+    # Measured (session 12, the five pivot objects to goals 0.6 m ahead): 22-28 footsteps and
+    # 132-171 s of simulated time instead of 44-70 and 174-276 s, the same success and goal
+    # errors (0.018-0.044 m); at 0.06 m and 0.06 rad (every fourth cycle on the 0.25 m wide
+    # speaker cabinet) the robot fell in the first step of a walk after four cycles.
+    - walk: { to: stance, duration_s: 6.0, skip_within_m: 0.045, skip_within_rad: 0.05 }
     # tip forward onto the front edge
     - rotate: { about: front_bottom_edge, angle_rad: 0.03, duration_s: 0.3 }
     # left front corner: roll onto it (negative about +x lifts the right corner), turn, roll back

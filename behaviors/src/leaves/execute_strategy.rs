@@ -43,7 +43,7 @@ use crate::leaves::context::MissionContext;
 use crate::leaves::cycle_hold::{StrategyHold, apply_stance_walk_hold};
 use crate::leaves::fail;
 use crate::leaves::strategy_cycle::{
-    CyclePlan, CycleRefused, CycleWalking, Part, begin_cycle, believed_after_cycle,
+    CyclePlan, CycleRefused, CycleWalking, Part, StanceWalkDue, begin_cycle, believed_after_cycle,
     believed_after_error, operational_direction, stance_walk_due, wrap_angle,
 };
 pub use crate::leaves::strategy_goal::parse_goal;
@@ -393,8 +393,8 @@ impl ExecuteStrategy {
                 .euler_angles()
                 .2;
             let part = match stance_walk_due(ctx.user(), &run.motion, &run.walking) {
-                Ok(true) => Part::StanceWalk,
-                Ok(false) => Part::Motion,
+                Ok(StanceWalkDue::Yes) => Part::StanceWalk,
+                Ok(StanceWalkDue::No | StanceWalkDue::Skippable) => Part::Motion,
                 Err(e) => return self.end(ctx, "refused", Some(e.message)),
             };
             ctx.user().record.note(
@@ -481,6 +481,25 @@ impl ExecuteStrategy {
                 }
                 run.part = part;
                 Status::Running
+            }
+            // A stance walk left out (`skip_within_m`) is taken after all when the cycle is
+            // out of reach from where the feet stand.
+            Err(e)
+                if e.out_of_reach
+                    && part == Part::Motion
+                    && !after_walk
+                    && stance_walk_due(m, &run.motion, &run.walking)
+                        .is_ok_and(|d| d != StanceWalkDue::No) =>
+            {
+                m.record.note(
+                    now,
+                    format!(
+                        "execute_strategy: {}: cycle {} is out of the arms' reach from where the feet stand; walking to its stance first",
+                        run.name,
+                        run.cycle + 1
+                    ),
+                );
+                self.begin_part(ctx, now, Part::StanceWalk)
             }
             Err(e) if e.out_of_reach && run.motion.until_out_of_reach => {
                 let cycle = if after_walk { run.cycle } else { run.cycle + 1 };

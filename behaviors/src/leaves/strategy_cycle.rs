@@ -97,17 +97,32 @@ pub(crate) fn part_steps(
     Ok(steps)
 }
 
-/// Whether the next cycle of `motion` starts with a walk to the stance that has footsteps to
-/// take: the strategy has one, a goal is set (without a goal walks are left out), and the feet
-/// do not already stand at the stance relative to the object's believed pose.
+/// Whether the next cycle of `motion` starts with a walk to its stance.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum StanceWalkDue {
+    /// No walk: the strategy has none, no goal is set (without a goal walks are left out), or
+    /// the feet already stand at the stance relative to the object's believed pose.
+    No,
+    /// The stance is within the walk's `skip_within_m` and `skip_within_rad`: the cycle starts
+    /// from where the feet stand, and walks only if it is out of the arms' reach from there.
+    Skippable,
+    /// The walk has footsteps to take.
+    Yes,
+}
+
+/// Whether the next cycle of `motion` starts with a walk to the stance ([`StanceWalkDue`]).
 pub(crate) fn stance_walk_due(
     m: &MissionContext,
     motion: &MotionSpec,
     walking: &CycleWalking,
-) -> Result<bool, CycleRefused> {
-    if walking.goal.is_none() || !motion.steps.iter().any(is_stance_walk) {
-        return Ok(false);
-    }
+) -> Result<StanceWalkDue, CycleRefused> {
+    let walk = motion.steps.iter().find_map(|s| match s {
+        Step::Walk(w) if !w.carries() => Some(*w),
+        _ => None,
+    });
+    let Some(walk) = walk.filter(|_| walking.goal.is_some()) else {
+        return Ok(StanceWalkDue::No);
+    };
     let c = &m.controller;
     let feet = c
         .stance()
@@ -121,7 +136,18 @@ pub(crate) fn stance_walk_due(
         &c.config().gait,
     )
     .map_err(|e| CycleRefused::from(format!("walk: {e}")))?;
-    Ok(!steps.is_empty())
+    if steps.is_empty() {
+        return Ok(StanceWalkDue::No);
+    }
+    let from = middle_frame(&feet);
+    let off = goal.translation.vector - from.translation.vector;
+    let turn = wrap_angle(yaw_of(&goal) - yaw_of(&from));
+    let within = off.xy().norm() <= walk.skip_within_m && turn.abs() <= walk.skip_within_rad;
+    Ok(if within {
+        StanceWalkDue::Skippable
+    } else {
+        StanceWalkDue::Yes
+    })
 }
 
 /// Where the feet's middle frame must stand, in the frame the footsteps are planned in, to be

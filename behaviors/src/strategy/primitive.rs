@@ -280,6 +280,10 @@ struct RawWalk {
     #[serde(default)]
     to: Option<WalkTarget>,
     duration_s: Seconds,
+    #[serde(default)]
+    skip_within_m: Option<Finite>,
+    #[serde(default)]
+    skip_within_rad: Option<Finite>,
 }
 
 /// A walking step: the robot walks (issue 13). With `by_m` or `to: goal` it carries the object
@@ -295,6 +299,13 @@ pub struct Walk {
     pub to: Option<WalkTarget>,
     /// The time the step may take, s: the gait's plan must fit in it.
     pub duration_s: Seconds,
+    /// `to: stance` only: the walk is left out while the stance is within this distance, m,
+    /// and [`Self::skip_within_rad`] of the feet, unless the cycle is out of the arms' reach
+    /// from where they stand (0: always walk).
+    pub skip_within_m: f64,
+    /// `to: stance` only: the turn, rad, within which the walk may be left out (see
+    /// [`Self::skip_within_m`]).
+    pub skip_within_rad: f64,
 }
 
 impl Walk {
@@ -307,16 +318,34 @@ impl Walk {
 impl TryFrom<RawWalk> for Walk {
     type Error = String;
     fn try_from(r: RawWalk) -> Result<Walk, String> {
+        let skip_m = r.skip_within_m.map_or(0.0, Finite::get);
+        let skip_rad = r.skip_within_rad.map_or(0.0, Finite::get);
+        if skip_m < 0.0 || skip_rad < 0.0 {
+            return Err(format!(
+                "`skip_within_m` and `skip_within_rad` must not be negative, got {skip_m} and {skip_rad}"
+            ));
+        }
+        if (r.skip_within_m.is_some() || r.skip_within_rad.is_some())
+            && r.to != Some(WalkTarget::Stance)
+        {
+            return Err(
+                "`skip_within_m` and `skip_within_rad` apply to a walk `to: stance` only".into(),
+            );
+        }
         match (r.by_m, r.to) {
             (Some(b), None) => Ok(Walk {
                 by_m: [b[0].get(), b[1].get()],
                 to: None,
                 duration_s: r.duration_s,
+                skip_within_m: 0.0,
+                skip_within_rad: 0.0,
             }),
             (None, Some(t)) => Ok(Walk {
                 by_m: [0.0, 0.0],
                 to: Some(t),
                 duration_s: r.duration_s,
+                skip_within_m: skip_m,
+                skip_within_rad: skip_rad,
             }),
             _ => Err(
                 "a walk step needs exactly one of `by_m: [x, y]` and `to: goal | stance`".into(),
