@@ -256,19 +256,14 @@ fn a_lift_at_the_end_of_the_ramp_is_detected() {
 }
 
 #[test]
-fn a_light_box_on_casters_that_the_grasp_already_carries_is_lifted() {
-    // 1 kg: the grasp's own preload carries much of its weight, so the reaction, taken from
-    // the wrist reading at the probe start, never follows the command; the hands rise freely.
-    // The decision only: when the floor lets go of this box (its reaction down to 7 of 10 N
-    // under the pull), the simulator's grasp springs bounce it (a 30 N floor spike, 8 ms off
-    // the floor, then the floor carries its whole weight again and the hands nothing), so there
-    // is no sustained lift for a latency to be timed against; the one-sample lift event of
-    // earlier sessions had counted the bounce (`haul::sim_world::LIFT_EVENT_WINDOW_S`). A
-    // defect of the explicit grasp spring on a 1 kg object (README, the sweep), not of the
-    // probe.
-    let j = decide("tests/objects/lift_light_on_casters.yaml");
-    let lf = probe(&j, "leaving_floor");
-    assert_eq!(lf["verdict"], "lifted", "{lf}");
-    assert_eq!(j["strategy"], "lift");
-    println!("physical event: {}", lf["event_s"]);
+fn a_light_box_on_casters_is_lifted_at_its_weight_within_0_2_s_of_leaving_the_floor() {
+    // 1 kg, 1.5 m tall, held 0.12 m behind and below its centre of mass. Until session 12 the
+    // simulator's grasp springs let go of it as it left the floor: with the floor no longer
+    // holding it, the two explicit springs (gains capped for the whole 1 kg each) diverged,
+    // their forces growing from 70 to 168 N in 7 ms, past the 150 N grip limit, the box fell
+    // back and there was no lift to time the verdict against (it was checked for the verdict
+    // only). The caps now take the object's mass as felt at the grasp point, shared by the two
+    // hands (`GraspConfig::effective`): the box stays held, the floor lets go, and the verdict
+    // is timed and weighed like every other lift (the saturation is m g over both hands).
+    check_lifted("tests/objects/lift_light_on_casters.yaml");
 }

@@ -77,6 +77,17 @@ impl GraspConfig {
     /// spring-damper needs `k dt^2 / mu < 4` and `c dt / mu < 2`; the caps keep `k dt^2 / mu <= 1`
     /// and `c dt / mu <= 1`, a factor 2-4 of margin (the hand's effective mass along some
     /// directions is below its link mass once the arm joints move with it).
+    ///
+    /// `object_mass_kg` and `object_min_inertia_kgm2` are the object's share for this spring:
+    /// the caller passes the object's mass as felt at the grasp point, `1 / (1/m + r²/I_min)`
+    /// with `r` the grasp point's distance from the centre of mass (a force there also turns
+    /// the object), and its least inertia, each divided by the number of hands holding it.
+    /// Measured before (the whole mass and inertia per spring): a 1.02 kg, 1.48 m tall sweep box
+    /// (issue 12, index 36) held by both hands 0.13 m below its centre of mass left the floor,
+    /// and in the 7 ms after, with nothing but the springs holding it, the two springs' forces
+    /// grew 12-14 % per step from 70 to 168 N, past the 150 N grip limit, and both hands let go:
+    /// the explicit damper was past its bound (`c dt / mu` ≈ 2 with the box's share at the
+    /// grasp point). While the floor held the box up, its contact kept the system stable.
     pub fn effective(
         &self,
         dt_s: f64,

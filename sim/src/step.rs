@@ -126,6 +126,12 @@ impl World {
         let obj_pose = pose_to_na(obj.position());
         let mut springs = [(Vector3::zeros(), Vector3::zeros(), Vector3::zeros()); 2];
         if let Some(r) = self.robot.as_ref() {
+            // The object's share of each spring's stability bound (`GraspConfig::effective`):
+            // its mass as felt at the grasp point (a light, large box turns under a hand's
+            // force, so it responds with less than its mass), shared by the hands that hold it.
+            let holding = r.holds.iter().filter(|h| h.is_some()).count().max(1) as f64;
+            let object_min_inertia = o.spec.inertia_kgm2().diagonal().min();
+            let com = to_na(obj.center_of_mass());
             for (side, spring) in springs.iter_mut().enumerate() {
                 let Some(hold) = &r.holds[side] else { continue };
                 let Some(hand) = self.frame_state(&r.grasp_frame[side]) else {
@@ -139,12 +145,14 @@ impl World {
                 };
                 let hand_link = &r.model.links[r.grasp_frame[side].link];
                 let min_diag = |m: &nalgebra::Matrix3<f64>| m.diagonal().min();
+                let lever_sq = (anchor_pose.translation.vector - com).norm_squared();
+                let mass_at_grasp = 1.0 / (1.0 / obj.mass() + lever_sq / object_min_inertia);
                 let gains = self.cfg.grasp.effective(
                     self.cfg.control_period_s / self.cfg.substeps as f64,
                     hand_link.mass_kg,
                     min_diag(&hand_link.inertia_kgm2),
-                    obj.mass(),
-                    min_diag(&o.spec.inertia_kgm2()),
+                    mass_at_grasp / holding,
+                    object_min_inertia / holding,
                 );
                 let (f, t) = spring_wrench(&gains, &hand, &anchor);
                 *spring = (f, t, hand.pose.translation.vector);
