@@ -18,16 +18,22 @@ use serde_json::{Map, Value, json};
 ///
 /// Lifted (the paper's "saturation", Sec. III-C): the floor reaction on the object, averaged
 /// over [`LIFT_EVENT_WINDOW_S`] from a sample on, fell below this fraction of its value at the
-/// probe start (the hands then carry the whole weight; 1 % is 20x the resting jitter and, on the
-/// garbage box's ramp, within 10 ms of the reaction reaching zero), or every corner rose
-/// [`LIFT_EVENT_M`] since the probe started.
-pub const LIFT_EVENT_FLOOR_FRACTION: f64 = 0.01;
+/// probe start (the hands then carry the whole weight), or every corner rose [`LIFT_EVENT_M`]
+/// since the probe started. Leaving the floor is the floor's reaction reaching zero: once the
+/// last corner is off, the solver reports exactly 0 N. 0.1 % is a residue, not a support (at rest
+/// the reaction jitters by 0.05 % of its value). It was 1 % until issue 12's box 217 (3.7 kg,
+/// tipped 15 mrad onto its far edge by the pull): the hands' reaction closed the last newton on
+/// the weight at only 5 N/s as the tipped object followed them, so the floor still held 0.36 N,
+/// 1 %, 75 ms before it let go, and the verdict, 0.13 s after the floor let go, was timed 0.206 s
+/// after a lift that had not yet happened. On a lift at ramp speed (the garbage box) 1 % and
+/// zero are within 10 ms of each other.
+pub const LIFT_EVENT_FLOOR_FRACTION: f64 = 0.001;
 /// Window of the floor reaction's average in the lift event, s. An object the pull has tipped
 /// onto its far bottom edge rests on that edge's two corners, and the solver's reaction there
 /// swings with a 4 ms period: measured on a 2.9 kg sweep box (issue 12), between 0.15 and 3.7 N
-/// around a mean of 2.5 N, 0.45 s before the edge let go. One such sample below 1 % of the
-/// weight is not the object leaving the floor; a 10 ms mean (the tree tick, and two and a half
-/// of those periods) is, within its own length.
+/// around a mean of 2.5 N, 0.45 s before the edge let go. One such sample near zero is not the
+/// object leaving the floor; a 10 ms mean (the tree tick, and two and a half of those periods)
+/// is, within its own length.
 pub const LIFT_EVENT_WINDOW_S: f64 = 0.010;
 /// Lifted, geometrically: the lowest corner rose more than 1 mm (the lowest corner is the last
 /// to leave the floor). A quasi-static lift probe stops at the saturation, so the object has

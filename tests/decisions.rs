@@ -240,9 +240,9 @@ fn check_decision(object: &str) {
     }
     if expected == "lift" {
         // Saturation (Sec. III-C): the hands carry the weight when the floor lets go. The
-        // event is the floor reaction under 1 % of m g, and between it and the verdict the
+        // event is the floor reaction under 0.1 % of m g, and between it and the verdict the
         // object rises a few tenths of a millimetre at a few mm/s (measured), so m a_z is
-        // negligible: the two hands' forces sum to m g within the 1 % the floor still held,
+        // negligible: the two hands' forces sum to m g within the 0.1 % the floor still held,
         // plus 1 % for the lift probe's ramp continuing into the detection (6 N/s per hand
         // for < 0.1 s is at most 1.2 N of command, of which the measured follows only what
         // the object's acceleration takes).
@@ -250,7 +250,7 @@ fn check_decision(object: &str) {
         let total = num(lf, "saturation_left_n") + num(lf, "saturation_right_n");
         let mg = mass_kg(object) * G_M_S2;
         assert!(
-            (total - mg).abs() <= 0.02 * mg,
+            (total - mg).abs() <= 0.011 * mg,
             "{object}: saturation {total:.2} N vs m g = {mg:.2} N"
         );
     } else {
@@ -436,10 +436,10 @@ fn an_object_settling_back_after_a_probe_tipped_it_is_not_a_tilt() {
 #[test]
 fn lift_is_the_floor_letting_go_and_still_has_no_event() {
     // The floor reaction falls from 10 N at 1 N/s from t = 1 s: its mean over the 10 ms from a
-    // sample on (LIFT_EVENT_WINDOW_S) is under 1 % (0.1 N) from 10.895 s.
+    // sample on (LIFT_EVENT_WINDOW_S), 11 - t - 0.0045 N, is under 0.1 % (0.01 N) from 10.986 s.
     assert_eq!(
         (LIFT_EVENT_FLOOR_FRACTION, LIFT_EVENT_WINDOW_S),
-        (0.01, 0.01)
+        (0.001, 0.01)
     );
     let s = track(0.0, 12.0, |t| {
         sample(t, 0.0, 0.0, -3e-5, (10.0 - (t - 1.0).max(0.0)).max(0.0))
@@ -449,15 +449,15 @@ fn lift_is_the_floor_letting_go_and_still_has_no_event() {
         &s,
     );
     let e = l[0].event_s.expect("lift seen");
-    assert!(e > 10.895 - 1e-9 && e <= 10.897 + 1e-9, "{e}");
+    assert!(e > 10.9855 - 1e-9 && e <= 10.987 + 1e-9, "{e}");
     // A tipped object resting on its far edge: the reaction swings with a 4 ms period around
-    // 2.5 N, dipping to 0.1 N (1 % of its 10 N start) once a period. Not a lift.
+    // 2.5 N, dipping to 0 N once a period. Not a lift.
     let rocking = track(0.0, 2.0, |t| {
         let k = (t * 1000.0).round() as i64;
         let f = if t < 0.5 {
             10.0
         } else if k % 4 == 0 {
-            0.05
+            0.0
         } else {
             3.3
         };
