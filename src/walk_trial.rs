@@ -1,5 +1,5 @@
 //! A walk of the robot alone, closed on the simulator, measured by [`WalkMeter`]: stand 1 s,
-//! walk straight ahead, turn in place, stand 0.5 s (`examples/walk.rs`, `tests/walking_sim.rs`).
+//! walk straight ahead, turn in place, stand 0.5 s (`examples/walk.rs`, `tests/suite/walking_sim.rs`).
 
 use std::path::Path;
 use std::sync::Arc;

@@ -116,7 +116,7 @@ fn xml_out_declares_leaves_and_haul_nodes_in_the_tree_nodes_model() {
 
 /// Every tree file under `trees/` whose nodes are all built-ins (or the test `probe`): the
 /// robot trees need the simulator's registry and are round-tripped by the root package's
-/// `tests/xml_roundtrip.rs`.
+/// `tests/suite/xml_roundtrip.rs`.
 fn builtin_only_trees() -> Vec<PathBuf> {
     let mut out = Vec::new();
     let mut stack = vec![trees_dir()];

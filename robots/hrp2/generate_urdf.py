@@ -5,7 +5,7 @@ shared/hrp2/FACTS.md.
 Run `python3 robots/hrp2/generate_urdf.py` from the workspace root. The script computes every
 inertia tensor from the primitive (box or cylinder) that carries the link's mass, and prints the
 whole-body mass and centre of mass at half-sitting so the budget can be checked by hand; the Rust
-test `sim/tests/urdf_model.rs` checks the same totals independently by parsing the file.
+test `sim/tests/suite/urdf_model.rs` checks the same totals independently by parsing the file.
 No model file from any lab was used: only the numbers (offsets, limits, masses) listed in FACTS.
 """
 

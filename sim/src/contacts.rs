@@ -48,7 +48,7 @@ pub(crate) fn forces_on(
                 // The solver's normal impulse acts on collider 2 along +normal (the normal points
                 // from 1 to 2); its world friction impulse is the one collider 1 receives, so
                 // collider 2 receives its negative (checked against statics in
-                // `tests/floor_friction_readout.rs`: with the opposite sign the floor's friction
+                // `tests/suite/floor_friction_readout.rs`: with the opposite sign the floor's friction
                 // pushed a pushed box further along).
                 let imp = n * pt.data.warmstart_impulse - pt.data.warmstart_tangent_world;
                 // Collider 1 receives the negative of what collider 2 receives.

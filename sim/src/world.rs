@@ -115,7 +115,7 @@ impl World {
         // Reused points keep their lever arms, so an object tipping over an edge held the old
         // contact point still and the real edge slid 3-4 cm towards the robot against friction
         // (measured on the cupboard tipped 0.05 rad). 2 mm makes the single-step foot-force
-        // reading jitter by up to 2 % about an exact mean (`tests/standing.rs`).
+        // reading jitter by up to 2 % about an exact mean (`tests/suite/standing.rs`).
         p.normalized_contact_recycle_distance = 0.002;
 
         let floor_body = phys.bodies.insert(

@@ -1,4 +1,4 @@
-# Issue 12 probe test object (tests/probe_statics_sim.rs): 3.0 kg, CoM 0.12 m ahead: free to turn it would tip at 7.2 N per hand; lifts at 14.7 N
+# Issue 12 probe test object (tests/suite/probe_statics_sim.rs): 3.0 kg, CoM 0.12 m ahead: free to turn it would tip at 7.2 N per hand; lifts at 14.7 N
 name: lift_ahead
 description: "3.0 kg, CoM 0.12 m ahead: free to turn it would tip at 7.2 N per hand; lifts at 14.7 N"
 expected_strategy: lift

@@ -1,4 +1,4 @@
-# Issue 12 probe test object (tests/probe_statics_sim.rs): 3.4 kg: lifts at 16.7 N per hand, 0.83 f_z,th
+# Issue 12 probe test object (tests/suite/probe_statics_sim.rs): 3.4 kg: lifts at 16.7 N per hand, 0.83 f_z,th
 name: lift_at_0_85
 description: "3.4 kg: lifts at 16.7 N per hand, 0.83 f_z,th"
 expected_strategy: lift

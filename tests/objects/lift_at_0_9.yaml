@@ -1,4 +1,4 @@
-# Issue 12 probe test object (tests/probe_statics_sim.rs): 3.7 kg on a high-friction floor: lifts at 18.1 N per hand, 0.91 f_z,th
+# Issue 12 probe test object (tests/suite/probe_statics_sim.rs): 3.7 kg on a high-friction floor: lifts at 18.1 N per hand, 0.91 f_z,th
 name: lift_at_0_9
 description: "3.7 kg on a high-friction floor: lifts at 18.1 N per hand, 0.91 f_z,th"
 expected_strategy: lift

@@ -1,4 +1,4 @@
-# Issue 12 probe test object (tests/probe_statics_sim.rs), sweep --seed 1 box 78: 3.7 kg, CoM low and behind: lifts at 18.1 N per hand, near the 20 N cap
+# Issue 12 probe test object (tests/suite/probe_statics_sim.rs), sweep --seed 1 box 78: 3.7 kg, CoM low and behind: lifts at 18.1 N per hand, near the 20 N cap
 name: lift_at_ramp_end
 description: "3.7 kg, CoM low and behind: lifts at 18.1 N per hand, near the 20 N cap"
 expected_strategy: lift

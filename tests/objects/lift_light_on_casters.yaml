@@ -1,4 +1,4 @@
-# Issue 12 probe test object (tests/probe_statics_sim.rs), sweep --seed 1 box 493: 1.0 kg on casters (mu 0.04), CoM 0.12 m ahead: lifts at 5.1 N per hand
+# Issue 12 probe test object (tests/suite/probe_statics_sim.rs), sweep --seed 1 box 493: 1.0 kg on casters (mu 0.04), CoM 0.12 m ahead: lifts at 5.1 N per hand
 name: lift_light_on_casters
 description: "1.0 kg on casters (mu 0.04), CoM 0.12 m ahead: lifts at 5.1 N per hand"
 expected_strategy: lift

@@ -1,4 +1,4 @@
-# Issue 12 probe test object (tests/probe_statics_sim.rs), sweep box 1 of seed 1: 2.9 kg,
+# Issue 12 probe test object (tests/suite/probe_statics_sim.rs), sweep box 1 of seed 1: 2.9 kg,
 # 1.75 m tall and 0.64 m deep, centre of mass 0.16 m low and 0.03 m towards the robot, grasp at
 # 0.83 m. m g = 28.4 N < 2 f_z,th = 40 N: lift. The pull tips it onto its far bottom edge first
 # (10 mrad), and the floor lets go of that edge only at the weight, 14.2 N per hand.

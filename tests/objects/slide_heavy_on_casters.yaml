@@ -1,4 +1,4 @@
-# Issue 12 probe test object (tests/probe_statics_sim.rs), sweep box 15 of seed 1: 18.6 kg on
+# Issue 12 probe test object (tests/suite/probe_statics_sim.rs), sweep box 15 of seed 1: 18.6 kg on
 # casters, mu 0.033, grasp at 0.99 m: slides at 3.0 N per hand, far below the push cap and the
 # tipping force. Just past breakaway it accelerates at about 0.04 m/s^2, so its speed reaches
 # the grasp-level slide line h beta_dot_th + xdot_mrg = 0.0129 m/s only 0.26 s after it moves.

@@ -1,4 +1,4 @@
-# Issue 12 probe test object (tests/probe_statics_sim.rs), drawn by `sweep --count 500 --seed 1`
+# Issue 12 probe test object (tests/suite/probe_statics_sim.rs), drawn by `sweep --count 500 --seed 1`
 # (index 226) and run there with `--noise`: 6.06 kg on casters, mu 0.037: the push slides it at
 # 1.1 N per hand (m g mu = 2.19 N), about what one wrist sensor's offset reads (up to 1 N per
 # axis). Too heavy for f_z,th (2 x 20 N < 59.4 N): still, then slide (push).

@@ -1,4 +1,4 @@
-# Issue 12 probe test object (tests/probe_statics_sim.rs): 12 kg on casters, mu 0.03: slides at 1.8 N per hand
+# Issue 12 probe test object (tests/suite/probe_statics_sim.rs): 12 kg on casters, mu 0.03: slides at 1.8 N per hand
 name: slide_low_friction
 description: "12 kg on casters, mu 0.03: slides at 1.8 N per hand"
 expected_strategy: push

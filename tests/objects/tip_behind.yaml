@@ -1,4 +1,4 @@
-# Issue 12 probe test object (tests/probe_statics_sim.rs): 4.7 kg, CoM 0.08 m behind the grasp pair
+# Issue 12 probe test object (tests/suite/probe_statics_sim.rs): 4.7 kg, CoM 0.08 m behind the grasp pair
 name: tip_behind
 description: "4.7 kg, CoM 0.08 m behind the grasp: tips backwards about its near edge at 11.5 N per hand, lifts at 23.1 N"
 expected_strategy: pivot

@@ -1,4 +1,4 @@
-# Issue 12 probe test object (tests/probe_statics_sim.rs): 4.7 kg, CoM 0.08 m left: the right side rises at 13.8 N per hand, lifts at 23.1 N
+# Issue 12 probe test object (tests/suite/probe_statics_sim.rs): 4.7 kg, CoM 0.08 m left: the right side rises at 13.8 N per hand, lifts at 23.1 N
 name: tip_side
 description: "4.7 kg, CoM 0.08 m left: the right side rises at 13.8 N per hand, lifts at 23.1 N"
 expected_strategy: pivot

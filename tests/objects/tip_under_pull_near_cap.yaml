@@ -1,4 +1,4 @@
-# Issue 12 probe test object (tests/probe_statics_sim.rs), sweep --seed 1 box 349: 10.6 kg, 1.84 m tall, CoM 0.10 m ahead: the pull tips it at 19.6 N per hand, lifts at 51.9 N
+# Issue 12 probe test object (tests/suite/probe_statics_sim.rs), sweep --seed 1 box 349: 10.6 kg, 1.84 m tall, CoM 0.10 m ahead: the pull tips it at 19.6 N per hand, lifts at 51.9 N
 name: tip_under_pull_near_cap
 description: "10.6 kg, 1.84 m tall, CoM 0.10 m ahead: the pull tips it at 19.6 N per hand, lifts at 51.9 N"
 expected_strategy: pivot

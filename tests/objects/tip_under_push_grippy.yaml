@@ -1,4 +1,4 @@
-# Issue 12 probe test object (tests/probe_statics_sim.rs), sweep --seed 1 box 290: 20.2 kg on mu 0.88, CoM low: the push tips it at 18.7 N per hand (slides at 87 N), lifts at 99 N
+# Issue 12 probe test object (tests/suite/probe_statics_sim.rs), sweep --seed 1 box 290: 20.2 kg on mu 0.88, CoM low: the push tips it at 18.7 N per hand (slides at 87 N), lifts at 99 N
 name: tip_under_push_grippy
 description: "20.2 kg on mu 0.88, CoM low: the push tips it at 18.7 N per hand (slides at 87 N), lifts at 99 N"
 expected_strategy: pivot

@@ -4,7 +4,7 @@
 # Run (the drawer, on casters, slides at a few newtons):
 #   bt-run trees/examples/key_motion_shove.yaml --object drawer \
 #     --strategies trees/examples/key_motion/strategies
-# Measured: verdict `slid`, strategy shove, the drawer moves about 5 cm (tests/key_motion_example_sim.rs).
+# Measured: verdict `slid`, strategy shove, the drawer moves about 5 cm (tests/suite/cli_summary_sim.rs).
 main_tree: Shove
 trees:
   Shove:

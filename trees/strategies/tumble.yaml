@@ -15,7 +15,7 @@
 # Why 0.15 rad and not less: once open, the right hand still touches the panel's side face (the
 # sim's gripper does not retract its fingers), and at a 0.12 rad tip its friction held the
 # panel at 8.5 deg (measured). At 0.15 rad the panel is held at 8.9 deg and falls when released
-# (tests/tumble_sim.rs); a plan of 0.05 rad (below the balance angle) stays standing.
+# (tests/suite/tumble_sim.rs); a plan of 0.05 rad (below the balance angle) stays standing.
 name: tumble
 priority: 4
 description: "Tip the object over its front bottom edge past its balance angle; released, it falls onto its front face."

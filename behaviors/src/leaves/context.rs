@@ -78,7 +78,7 @@ pub struct MissionConfig {
 /// held the 0.91 f_z,th cardboard box's reaction under its weight until the command reached
 /// f_z,th (measured: "still" with 17.2 N per hand). With the rotation held, the ringing that
 /// had asked for 800 (below) is gone; at 400 the lifts near f_z,th are decided 0.16-0.19 s
-/// after the floor lets go (`tests/probe_statics_sim.rs`).
+/// after the floor lets go (`tests/suite/probe_statics_sim.rs`).
 pub fn lift_probe_impedance() -> ImpedanceParams {
     let mut p = probe_impedance(400.0);
     let r = AxisImpedance {

@@ -51,7 +51,7 @@ pub struct GaitParams {
     /// 0.2 m/s sideways within 50 ms, unloaded the foot it moved towards, and the robot rocked
     /// from one sole's outer edge to the other's for about a second (measured,
     /// `examples/walk`). 1.0 s (the preview gains beyond 1.0 s of the 1.6 s window carry 2.8 %
-    /// of their weight, `behaviors/tests/control_preview.rs`; the force ramps use the same
+    /// of their weight, `behaviors/tests/suite/control_preview.rs`; the force ramps use the same
     /// lead) removes that: the walk's ZMP margin goes from −11.0 to −7.1 mm. Default 0.1 s,
     /// with the ZMP feedback on the CoM command ([`super::ZmpFeedbackParams`]): together they
     /// keep the ZMP +38.8 mm inside the conservative sole polygon (0.1-0.6 s all give +34 to

@@ -1,0 +1,124 @@
+//! Issue 13: pivoting to a goal while walking. A catalog pivot object is pivoted to a goal
+//! 0.6 m beyond its start (`bt-run trees/carry.yaml --object NAME --goal X,0`), the robot
+//! stepping back to its stance between cycles with the object held softly
+//! (`behaviors/src/leaves/cycle_hold.rs`).
+//!
+//! Tolerances are the issue's: a pivot carries at least 0.5 m and ends within 0.10 m of its
+//! goal (ground truth), no fall. The pivot strategy stops at the cycle nearest the goal as the
+//! robot believes it (`until_goal` in `trees/strategies/pivot.yaml`, within its tolerance); a
+//! pivot cycle moves the object 0.02-0.03 m and cannot be shortened, and the robot's belief,
+//! made of its walking odometry and its hands, is off by 3-16 mm on these objects (measured).
+
+use serde_json::Value;
+
+/// How far beyond its start the goal lies, m (the issue asks at least 0.5 m).
+const AHEAD_M: f64 = 0.6;
+
+/// The issue's goal tolerance for a pivot, m (ground truth).
+const GOAL_TOLERANCE_M: f64 = 0.10;
+
+/// The issue's least distance pivoted, m.
+const MIN_PIVOTED_M: f64 = 0.5;
+
+fn pivoted_to_goal(object: &str) -> Value {
+    let s = crate::common::carried_to_goal(&format!("objects/{object}.yaml"), AHEAD_M, "pivot");
+    let err = s["goal_error_m"].as_f64().expect("goal_error_m");
+    assert!(
+        err <= GOAL_TOLERANCE_M,
+        "{object}: {err} m from the goal (issue: {GOAL_TOLERANCE_M} m): {s}"
+    );
+    let dx = s["object_displacement_m"][0].as_f64().unwrap();
+    assert!(dx >= MIN_PIVOTED_M, "{object}: pivoted {dx} m: {s}");
+    s
+}
+
+/// How many notes of the summary `s` contain `text`.
+fn notes_with(s: &Value, text: &str) -> usize {
+    let notes = s["notes"].as_array().expect("notes");
+    notes
+        .iter()
+        .filter(|n| n.as_str().is_some_and(|n| n.contains(text)))
+        .count()
+}
+
+#[test]
+fn the_cupboard_is_pivoted_to_a_goal_0_6_m_ahead_stepping_between_cycles() {
+    let s = pivoted_to_goal("cupboard");
+    // pivot.yaml leaves a stance walk out while the stance is within 0.045 m and 0.05 rad of
+    // the feet: the cupboard's cycles move it 0.028 m, so the robot walks before about every
+    // second cycle (measured: 10 walks for 19 cycles), at most two cycles in three, and not
+    // less often than every third (each cycle but the last is noted "done"; each walk
+    // "walked to its stance"); until session 12 it walked before every cycle but the first.
+    let walks = notes_with(&s, "walked to its stance");
+    let cycles = notes_with(&s, " done, ");
+    assert!(
+        3 * walks <= 2 * cycles && cycles <= 3 * walks + 3,
+        "{walks} walks for {cycles} cycles: {s}"
+    );
+}
+
+#[test]
+fn a_cycle_out_of_reach_walks_to_its_stance_instead_of_ending_the_strategy() {
+    // The shipped strategies with the pivot's walk left out within 1 m and 1 rad: the robot
+    // then walks only when a cycle is out of the arms' reach from where its feet stand
+    // (execute_strategy's fallback), where it used to end the strategy out of reach short of
+    // the goal. Measured: the cupboard pivots nine cycles (0.25 m) from the stance, the tenth
+    // is out of reach and the robot walks, but from the arms' reach limit the left hand
+    // separates in the walk's first second and the mission fails without a fall. So the
+    // fallback is a last resort; pivot.yaml walks while the stance is 0.045 m away, long before
+    // the limit (the issue's lesson: step before the arms reach their limits).
+    let dir = std::env::temp_dir().join(format!("haul_skip_walk_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let shipped = crate::common::root().join("trees/strategies");
+    for e in std::fs::read_dir(&shipped).expect("strategies") {
+        let p = e.expect("entry").path();
+        let mut text = std::fs::read_to_string(&p).expect("strategy file");
+        if p.file_name().is_some_and(|n| n == "pivot.yaml") {
+            let from = "skip_within_m: 0.045, skip_within_rad: 0.05";
+            assert!(
+                text.contains(from),
+                "test set-up: pivot.yaml has no `{from}`"
+            );
+            text = text.replace(from, "skip_within_m: 1.0, skip_within_rad: 1.0");
+        }
+        std::fs::write(dir.join(p.file_name().expect("name")), text).expect("copy");
+    }
+    let object = "objects/cupboard.yaml";
+    let goal_x = crate::common::start_x_m(object) + 0.3;
+    let out = crate::common::bt_run(&[
+        "trees/carry.yaml",
+        "--object",
+        object,
+        "--goal",
+        &format!("{goal_x:.3},0"),
+        "--strategies",
+        dir.to_str().expect("utf-8 path"),
+        "--json",
+    ]);
+    let _ = std::fs::remove_dir_all(&dir);
+    let s = crate::common::summary(&out);
+    assert_eq!(s["fell"], false, "{s}");
+    let walked_for_reach = notes_with(&s, "out of the arms' reach from where the feet stand");
+    assert_eq!(walked_for_reach, 1, "{s}");
+    assert_eq!(notes_with(&s, "walked to its stance"), 0, "{s}");
+    assert_eq!(notes_with(&s, "short of the goal"), 0, "{s}");
+    let dx = s["object_displacement_m"][0]
+        .as_f64()
+        .expect("displacement");
+    assert!(dx > 0.2, "pivoted {dx} m before the walk: {s}");
+}
+
+#[test]
+fn the_speaker_cabinet_is_pivoted_to_a_goal_0_6_m_ahead() {
+    pivoted_to_goal("speaker_cabinet");
+}
+
+#[test]
+fn the_pc_case_drifting_sideways_stops_at_the_cycle_nearest_its_goal() {
+    // The PC case's course runs about 0.1 rad left of its heading: it arrives 0.08-0.09 m to
+    // the side of its goal. With the strategy's tolerance at 0.08 m it cycled on past the goal
+    // until the time ran out (0.13 m off); within 0.10 m it stops at the nearest cycle.
+    let s = pivoted_to_goal("pc_case");
+    let notes = s["notes"].to_string();
+    assert!(notes.contains("believed within"), "{notes}");
+}
