@@ -3,10 +3,11 @@
 //! strategy and status at the same sim time (the machine enters each next state in the tick its
 //! predecessor finished, so its ticks line up with the sequence's).
 
+use crate::common;
 use serde_json::Value;
 
 fn summary(tree: &str, object: &str) -> Value {
-    crate::common::bt_run_summary(&[tree, "--object", object, "--json"])
+    common::bt_run_summary(&[tree, "--object", object, "--json"])
 }
 
 fn same_as_carry(object: &str, strategy: &str) {

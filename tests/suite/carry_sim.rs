@@ -7,11 +7,12 @@
 //! * push: moved at least 0.15 m forward;
 //! * pivot: moved at least 0.10 m (horizontal distance of the footprint's centre).
 
+use crate::common;
 use serde_json::Value;
 
 /// One carry run's JSON summary.
 fn carry(object: &str) -> Value {
-    crate::common::bt_run_summary(&["trees/carry.yaml", "--object", object, "--json"])
+    common::bt_run_summary(&["trees/carry.yaml", "--object", object, "--json"])
 }
 
 /// Runs the carry and checks what every run must: the strategy, success, no fall. Returns the

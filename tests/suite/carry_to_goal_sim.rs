@@ -8,6 +8,7 @@
 //! of the goal (ground truth), no fall. The goal lies 1.1 m ahead so that both hold at once
 //! (within 0.05 m of a goal 1.1 m away is at least 1.05 m).
 
+use crate::common;
 use serde_json::Value;
 
 /// The catalog object's file (1.0 m beyond the probing stance).
@@ -17,7 +18,7 @@ fn catalog_file(object: &str) -> String {
 
 /// The catalog object carried to a goal 1.1 m beyond its start: at least 1.0 m, within 0.05 m.
 fn carried_to_goal(object: &str, strategy: &str) -> Value {
-    let s = crate::common::carried_to_goal(&catalog_file(object), 1.1, strategy);
+    let s = common::carried_to_goal(&catalog_file(object), 1.1, strategy);
     let err = s["goal_error_m"].as_f64().expect("goal_error_m");
     assert!(err <= 0.05, "{object}: {err} m from the goal: {s}");
     let dx = s["object_displacement_m"][0].as_f64().unwrap();
@@ -45,7 +46,7 @@ fn catalog_objects_one_metre_beyond_the_stance_are_approached_and_decided() {
         ("cupboard", "pivot"),
     ] {
         let file = catalog_file(object);
-        let s = crate::common::bt_run_summary(&["trees/decide.yaml", "--object", &file, "--json"]);
+        let s = common::bt_run_summary(&["trees/decide.yaml", "--object", &file, "--json"]);
         assert_eq!(s["status"], "success", "{object}: {s}");
         assert_eq!(s["strategy"], strategy, "{object}: {s}");
         assert_eq!(s["steps"], 6, "{object}: {s}");
@@ -61,7 +62,7 @@ fn the_cupboard_is_regrasped_after_the_approach_and_pivoted_at_arms_reach() {
     // missed with the right hand (`grasp: grippers report holding [true, false]`). Pivoted at
     // arm's reach it must move as the cupboard at the stance did (issue 4: past 0.10 m).
     let file = catalog_file("cupboard");
-    let s = crate::common::bt_run_summary(&["trees/carry.yaml", "--object", &file, "--json"]);
+    let s = common::bt_run_summary(&["trees/carry.yaml", "--object", &file, "--json"]);
     assert_eq!(s["strategy"], "pivot", "{s}");
     assert_eq!(s["status"], "success", "{s}");
     assert_eq!(s["fell"], false, "{s}");

@@ -3,6 +3,7 @@
 //! JSON's rounded numbers and its notes (the last cycle's "done" note included), and the
 //! key-motion example of docs/tree-authoring.md, which must succeed.
 
+use crate::common;
 use crate::common::bt_run;
 use std::process::Output;
 
@@ -43,7 +44,7 @@ fn carrying_the_drawer_reads_as_a_story() {
     assert!(!out.contains("null"), "{out}");
 
     let o = bt_run(&["trees/carry.yaml", "--object", "drawer", "--json"]);
-    let j = crate::common::summary(&o);
+    let j = common::summary(&o);
     let notes: Vec<&str> = j["notes"]
         .as_array()
         .expect("notes")
@@ -105,7 +106,7 @@ fn the_key_motion_example_proves_and_executes_its_strategy() {
         "trees/examples/key_motion/strategies",
         "--json",
     ]);
-    let j = crate::common::summary(&o);
+    let j = common::summary(&o);
     assert_eq!(j["status"], "success", "{j}");
     assert_eq!(j["strategy"], "shove", "{j}");
     assert_eq!(j["spo"][0]["probe"], "forward_slide", "{j}");

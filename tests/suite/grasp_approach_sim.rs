@@ -3,10 +3,12 @@
 //! face normal would, on top of reach's own 8 mm standoff). With the approach, `grasp` moves
 //! each hand on towards the other until it catches; without it (`approach_m: 0`), it misses.
 
+use crate::common;
+
 /// Runs `tree` on the cupboard; returns the summary and the exit code.
 fn run(tree: &str) -> (serde_json::Value, Option<i32>) {
-    let o = crate::common::bt_run(&[tree, "--object", "cupboard", "--json"]);
-    (crate::common::summary(&o), o.status.code())
+    let o = common::bt_run(&[tree, "--object", "cupboard", "--json"]);
+    (common::summary(&o), o.status.code())
 }
 
 fn displacement_m(s: &serde_json::Value) -> f64 {

@@ -12,6 +12,7 @@
 //! The probes grasp where lifting would (trees/lib/probe.yaml): the candidate nearest the
 //! shape's centre, the lowest one for every object used here.
 
+use crate::common;
 use std::path::{Path, PathBuf};
 
 use crate::common::root;
@@ -74,7 +75,7 @@ fn robot_view(source: ObjectSource) -> String {
 }
 
 fn decide(path: &Path) -> Value {
-    crate::common::bt_run_summary(&[
+    common::bt_run_summary(&[
         "trees/decide.yaml".as_ref(),
         "--object".as_ref(),
         path.as_os_str(),

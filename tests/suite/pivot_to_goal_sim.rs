@@ -9,6 +9,7 @@
 //! pivot cycle moves the object 0.02-0.03 m and cannot be shortened, and the robot's belief,
 //! made of its walking odometry and its hands, is off by 3-16 mm on these objects (measured).
 
+use crate::common;
 use serde_json::Value;
 
 /// How far beyond its start the goal lies, m (the issue asks at least 0.5 m).
@@ -21,7 +22,7 @@ const GOAL_TOLERANCE_M: f64 = 0.10;
 const MIN_PIVOTED_M: f64 = 0.5;
 
 fn pivoted_to_goal(object: &str) -> Value {
-    let s = crate::common::carried_to_goal(&format!("objects/{object}.yaml"), AHEAD_M, "pivot");
+    let s = common::carried_to_goal(&format!("objects/{object}.yaml"), AHEAD_M, "pivot");
     let err = s["goal_error_m"].as_f64().expect("goal_error_m");
     assert!(
         err <= GOAL_TOLERANCE_M,
@@ -69,7 +70,7 @@ fn a_cycle_out_of_reach_walks_to_its_stance_instead_of_ending_the_strategy() {
     // the limit (the issue's lesson: step before the arms reach their limits).
     let dir = std::env::temp_dir().join(format!("haul_skip_walk_{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
-    let shipped = crate::common::root().join("trees/strategies");
+    let shipped = common::root().join("trees/strategies");
     for e in std::fs::read_dir(&shipped).expect("strategies") {
         let p = e.expect("entry").path();
         let mut text = std::fs::read_to_string(&p).expect("strategy file");
@@ -84,8 +85,8 @@ fn a_cycle_out_of_reach_walks_to_its_stance_instead_of_ending_the_strategy() {
         std::fs::write(dir.join(p.file_name().expect("name")), text).expect("copy");
     }
     let object = "objects/cupboard.yaml";
-    let goal_x = crate::common::start_x_m(object) + 0.3;
-    let out = crate::common::bt_run(&[
+    let goal_x = common::start_x_m(object) + 0.3;
+    let out = common::bt_run(&[
         "trees/carry.yaml",
         "--object",
         object,
@@ -96,7 +97,7 @@ fn a_cycle_out_of_reach_walks_to_its_stance_instead_of_ending_the_strategy() {
         "--json",
     ]);
     let _ = std::fs::remove_dir_all(&dir);
-    let s = crate::common::summary(&out);
+    let s = common::summary(&out);
     assert_eq!(s["fell"], false, "{s}");
     let walked_for_reach = notes_with(&s, "out of the arms' reach from where the feet stand");
     assert_eq!(walked_for_reach, 1, "{s}");

@@ -9,8 +9,10 @@
 //! paper's robot fell 5.29° short on the cupboard; this one does not (measured 6.77°), because
 //! its stiff hold already follows the plan closely (README).
 
+use crate::common;
+
 fn tilt(tree: &str, object: &str) -> serde_json::Value {
-    crate::common::bt_run_summary(&[tree, "--object", object, "--json", "--max-time", "30"])
+    common::bt_run_summary(&[tree, "--object", object, "--json", "--max-time", "30"])
 }
 
 #[test]

@@ -6,6 +6,7 @@
 //! single support. The default walk has ZMP feedback on the CoM command and hands each walk to
 //! preview control 0.1 s ahead; `plain` is the walk without either, for comparison.
 
+use crate::common;
 use haul::walk_trial::{WalkTrial, run_walk};
 
 const FORWARD_M: f64 = 2.0;
@@ -34,7 +35,7 @@ fn plain(turn_deg: f64, stabilizer: bool, push_n: f64) -> WalkTrial {
 
 #[test]
 fn the_robot_walks_two_metres_then_turns_ninety_degrees_left() {
-    let r = run_walk(&crate::common::root(), &trial(90.0, false, 0.0)).expect("walk runs");
+    let r = run_walk(&common::root(), &trial(90.0, false, 0.0)).expect("walk runs");
     assert_eq!(r.error, None);
     assert!(!r.meter.fell, "fell");
     let (x, y, yaw) = r.end;
@@ -69,12 +70,12 @@ fn a_walk_handed_to_preview_control_ahead_starts_without_rocking_onto_a_sole_edg
     // `plan_ahead_s` = 1.0 s ahead (where the preview gains have fallen to 2.8 %), the ZMP
     // stays inside every supporting sole with margin, and the conservative margin improves.
     // Without ZMP feedback, which takes up most of the rocking itself.
-    let at_once = run_walk(&crate::common::root(), &plain(0.0, false, 0.0)).expect("walk runs");
+    let at_once = run_walk(&common::root(), &plain(0.0, false, 0.0)).expect("walk runs");
     let ahead = WalkTrial {
         plan_ahead_s: Some(1.0),
         ..plain(0.0, false, 0.0)
     };
-    let ahead = run_walk(&crate::common::root(), &ahead).expect("walk runs");
+    let ahead = run_walk(&common::root(), &ahead).expect("walk runs");
     assert!(!ahead.meter.fell && !at_once.meter.fell);
     let (a, o) = (&ahead.meter, &at_once.meter);
     println!(
@@ -98,7 +99,7 @@ fn with_zmp_feedback_the_zmp_keeps_ten_millimetres_inside_the_stance_sole() {
     // plain walk's ZMP runs onto the toe before each landing and rocks onto the side edges as
     // it starts (−11 mm); fed back into the CoM command (the default), the error stays near
     // the middle.
-    let r = run_walk(&crate::common::root(), &trial(90.0, false, 0.0)).expect("walk runs");
+    let r = run_walk(&common::root(), &trial(90.0, false, 0.0)).expect("walk runs");
     assert_eq!(r.error, None);
     assert!(!r.meter.fell, "fell");
     let (x, y, yaw) = r.end;
@@ -124,7 +125,7 @@ fn with_zmp_feedback_the_zmp_keeps_ten_millimetres_inside_the_stance_sole() {
 fn with_zmp_feedback_a_120_newton_sideways_push_mid_walk_is_survived() {
     // 120 N for 0.2 s on the waist: the plain walk falls (measured; it survives 100 N), the
     // default (regulated) one survives up to 130 N and falls at 150 N (README).
-    let r = run_walk(&crate::common::root(), &trial(90.0, false, 120.0)).expect("walk runs");
+    let r = run_walk(&common::root(), &trial(90.0, false, 120.0)).expect("walk runs");
     assert_eq!(r.error, None);
     assert!(!r.meter.fell, "fell");
     let (x, y, _) = r.end;
@@ -132,14 +133,14 @@ fn with_zmp_feedback_a_120_newton_sideways_push_mid_walk_is_survived() {
         (x - FORWARD_M).abs() <= 0.05 && y.abs() <= 0.05,
         "ended at ({x}, {y})"
     );
-    let plain = run_walk(&crate::common::root(), &plain(90.0, false, 120.0)).expect("walk runs");
+    let plain = run_walk(&common::root(), &plain(90.0, false, 120.0)).expect("walk runs");
     println!("120 N without ZMP feedback: fell {}", plain.meter.fell);
 }
 
 #[test]
 fn a_forty_newton_sideways_push_mid_walk_is_survived_with_the_stabilizer_on_and_off() {
     for stabilizer in [true, false] {
-        let r = run_walk(&crate::common::root(), &trial(0.0, stabilizer, 40.0)).expect("walk runs");
+        let r = run_walk(&common::root(), &trial(0.0, stabilizer, 40.0)).expect("walk runs");
         assert_eq!(r.error, None);
         assert!(
             !r.meter.fell,
@@ -156,7 +157,7 @@ fn a_forty_newton_sideways_push_mid_walk_is_survived_with_the_stabilizer_on_and_
 
 #[test]
 fn walk_yaml_runs_in_an_empty_world_and_reports_where_the_robot_got_to() {
-    let s = crate::common::bt_run_summary(&["trees/examples/walk.yaml", "--json"]);
+    let s = common::bt_run_summary(&["trees/examples/walk.yaml", "--json"]);
     assert_eq!(s["status"], "success", "{s}");
     assert_eq!(s["fell"], false);
     let d = &s["robot_displacement_m"];
@@ -176,7 +177,7 @@ fn walk_yaml_runs_in_an_empty_world_and_reports_where_the_robot_got_to() {
 fn bt_run_walks_a_mission_tree_without_zmp_feedback_and_rejects_bad_gains() {
     // The default is on (walk_yaml_runs_in_an_empty_world...); `off` and `--plan-ahead 0` walk
     // the plain walk.
-    let s = crate::common::bt_run_summary(&[
+    let s = common::bt_run_summary(&[
         "trees/examples/walk.yaml",
         "--zmp-feedback",
         "off",
@@ -194,7 +195,7 @@ fn bt_run_walks_a_mission_tree_without_zmp_feedback_and_rejects_bad_gains() {
         ("--zmp-feedback", "on", "`off` or two gains"),
         ("--plan-ahead", "3", "from 0 to 1.6"),
     ] {
-        let o = crate::common::bt_run(&["trees/examples/walk.yaml", flag, value]);
+        let o = common::bt_run(&["trees/examples/walk.yaml", flag, value]);
         let err = String::from_utf8_lossy(&o.stderr);
         assert_eq!(o.status.code(), Some(2), "{flag} {value}: {err}");
         assert!(

@@ -1,6 +1,7 @@
 //! The object catalog: every file loads, records the strategy its statics predict (eqs. (13),
 //! (14), (21)), and in the sim (no robot) each object slides, tilts or lifts as predicted.
 
+use crate::common;
 use haul_sim::objects::{catalog_names, load_catalog_object};
 use haul_sim::{
     Disturbance, GripCommand, JointTargets, ObjectSource, ObjectSpec, Strategy, World, WorldConfig,
@@ -12,7 +13,7 @@ const G: f64 = haul_sim::world::GRAVITY_M_S2;
 const FZ_TH_N: f64 = 20.0;
 
 fn all() -> Vec<ObjectSpec> {
-    let dir = crate::common::root().join("objects");
+    let dir = common::root().join("objects");
     catalog_names(&dir)
         .expect("catalog")
         .iter()

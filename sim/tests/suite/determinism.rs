@@ -1,11 +1,12 @@
 //! Same seed and inputs give bit-identical states (issue 5), noise included; another seed gives
 //! other noisy readings but the same physics.
 
+use crate::common;
 use haul_sim::{ChannelNoise, Disturbance, GripCommand, JointTargets, ObjectSource, World};
 use nalgebra::Vector3;
 
 fn run(seed: u64) -> (Vec<haul_sim::Sensors>, haul_sim::GroundTruth) {
-    let mut cfg = crate::common::config();
+    let mut cfg = common::config();
     cfg.seed = seed;
     cfg.noise.joint_q_rad = ChannelNoise {
         std_dev: 1e-4,
@@ -19,7 +20,7 @@ fn run(seed: u64) -> (Vec<haul_sim::Sensors>, haul_sim::GroundTruth) {
         std_dev: 1e-3,
         bias: 0.0,
     };
-    cfg.object = Some(ObjectSource::Spec(Box::new(crate::common::test_box(3.0))));
+    cfg.object = Some(ObjectSource::Spec(Box::new(common::test_box(3.0))));
     cfg.hold_object_at_start = true;
     let mut world = World::new(cfg).expect("world");
     world

@@ -4,14 +4,14 @@
 //! acts on the object, against the push) and the magnitude (one friction force per contact point,
 //! not per point and per manifold) are checked.
 
+use crate::common;
 use haul_sim::{Disturbance, GripCommand, ObjectSource, World, WorldConfig};
 use nalgebra::Vector3;
 
 /// The drawer alone on the floor, pushed along +x with `force_n` at its CoM height.
 fn pushed_drawer(force_n: f64) -> (World, f64, f64) {
-    let spec =
-        haul_sim::objects::load_catalog_object(&crate::common::root().join("objects"), "drawer")
-            .expect("drawer");
+    let spec = haul_sim::objects::load_catalog_object(&common::root().join("objects"), "drawer")
+        .expect("drawer");
     let m = spec.physical.mass_kg;
     let mu = spec.physical.floor_friction;
     let mut cfg = WorldConfig::objects_only();
@@ -35,8 +35,8 @@ fn static_friction_cancels_a_push_below_mu_m_g() {
     // Half the breakaway force: the box must stay put, so friction = -push to solver accuracy.
     let push = 0.5 * mu * weight;
     let (mut world2, _, _) = pushed_drawer(push);
-    crate::common::hold(&mut world, &[], 1.0, 0.0, [GripCommand::Keep; 2]);
-    crate::common::hold(&mut world2, &[], 1.0, 0.0, [GripCommand::Keep; 2]);
+    common::hold(&mut world, &[], 1.0, 0.0, [GripCommand::Keep; 2]);
+    common::hold(&mut world2, &[], 1.0, 0.0, [GripCommand::Keep; 2]);
     let rest = world.ground_truth().object.expect("object").floor;
     assert!(
         (rest.normal_force_n - weight).abs() < 0.01 * weight,
@@ -66,7 +66,7 @@ fn sliding_friction_is_mu_n_against_the_motion() {
     let weight = m * 9.81;
     let push = 2.0 * mu * weight;
     let (mut world, _, _) = pushed_drawer(push);
-    crate::common::hold(&mut world, &[], 0.5, 0.0, [GripCommand::Keep; 2]);
+    common::hold(&mut world, &[], 0.5, 0.0, [GripCommand::Keep; 2]);
     let o = world.ground_truth().object.expect("object");
     assert!(o.linvel_m_s.x > 0.1, "{o:?}");
     let f = o.floor.friction_force_n;

@@ -1,14 +1,13 @@
 //! Grasp rules (1 cm capture radius, slip above the grip-force limit) and the scripted
 //! disturbances (mass added mid-run, a push, an obstacle).
 
+use crate::common;
 use haul_sim::{Disturbance, GripCommand, ObjectSource, Obstacle, World, WorldConfig};
 use nalgebra::{Isometry3, Vector3};
 
 fn holding_world(mass_kg: f64, grip_limit_n: f64) -> World {
-    let mut cfg = crate::common::config();
-    cfg.object = Some(ObjectSource::Spec(Box::new(crate::common::test_box(
-        mass_kg,
-    ))));
+    let mut cfg = common::config();
+    cfg.object = Some(ObjectSource::Spec(Box::new(common::test_box(mass_kg))));
     cfg.hold_object_at_start = true;
     cfg.grasp.grip_force_limit_n = grip_limit_n;
     World::new(cfg).expect("world")
@@ -26,10 +25,9 @@ fn wrist_world_z(world: &World) -> f64 {
 #[test]
 fn a_grasp_needs_the_hand_within_one_centimetre() {
     // Standing at half-sitting, the hands hang 0.2 m or more from any grasp point of the drawer.
-    let mut world =
-        World::new(crate::common::config().with_catalog_object("drawer")).expect("world");
+    let mut world = World::new(common::config().with_catalog_object("drawer")).expect("world");
     let q = world.initial_q_rad();
-    crate::common::hold(&mut world, &q, 0.01, 0.0, [GripCommand::Grasp; 2]);
+    common::hold(&mut world, &q, 0.01, 0.0, [GripCommand::Grasp; 2]);
     assert_eq!(world.sensors().holding, [false, false]);
     assert_eq!(
         world.ground_truth().object.expect("object").held,
@@ -41,7 +39,7 @@ fn a_grasp_needs_the_hand_within_one_centimetre() {
 fn added_mass_shows_in_the_wrists_and_overload_slips() {
     let mut world = holding_world(3.0, 150.0);
     let q = world.initial_q_rad();
-    crate::common::hold(&mut world, &q, 1.0, 0.0, [GripCommand::Grasp; 2]);
+    common::hold(&mut world, &q, 1.0, 0.0, [GripCommand::Grasp; 2]);
     let before = wrist_world_z(&world);
     // 3 kg: -29.4 N; dynamic sway 5 % at most at one instant.
     assert!((before + 3.0 * 9.81).abs() < 0.05 * 3.0 * 9.81, "{before}");
@@ -53,7 +51,7 @@ fn added_mass_shows_in_the_wrists_and_overload_slips() {
             point_object_m: Vector3::new(0.0, 0.0, 0.3),
         })
         .expect("disturbance");
-    crate::common::hold(&mut world, &q, 1.0, 0.0, [GripCommand::Keep; 2]);
+    common::hold(&mut world, &q, 1.0, 0.0, [GripCommand::Keep; 2]);
     let after = wrist_world_z(&world);
     assert!((after + 5.0 * 9.81).abs() < 0.05 * 5.0 * 9.81, "{after}");
     assert_eq!(world.held(), [true, true]);
@@ -66,15 +64,14 @@ fn added_mass_shows_in_the_wrists_and_overload_slips() {
             point_object_m: Vector3::new(0.0, 0.0, 0.3),
         })
         .expect("disturbance");
-    crate::common::hold(&mut world, &q, 0.5, 0.0, [GripCommand::Keep; 2]);
+    common::hold(&mut world, &q, 0.5, 0.0, [GripCommand::Keep; 2]);
     assert_eq!(world.sensors().holding, [false, false]);
 }
 
 #[test]
 fn a_push_moves_the_object_and_an_obstacle_stops_it() {
-    let spec =
-        haul_sim::objects::load_catalog_object(&crate::common::root().join("objects"), "drawer")
-            .expect("drawer");
+    let spec = haul_sim::objects::load_catalog_object(&common::root().join("objects"), "drawer")
+        .expect("drawer");
     let x0 = spec.kinematic.start_pose.translation.x;
     let mut cfg = WorldConfig::objects_only();
     cfg.object = Some(ObjectSource::Spec(Box::new(spec)));
@@ -97,7 +94,7 @@ fn a_push_moves_the_object_and_an_obstacle_stops_it() {
         })
         .expect("disturbance");
     let mut w = world;
-    crate::common::hold(&mut w, &[], 3.0, 0.0, [GripCommand::Keep; 2]);
+    common::hold(&mut w, &[], 3.0, 0.0, [GripCommand::Keep; 2]);
     let o = w.ground_truth().object.expect("object");
     let travel = o.pose.translation.x - x0;
     // Stopped by the wall at 0.1 m (contact margin: a few mm).
@@ -132,7 +129,7 @@ fn a_push_moves_the_object_and_an_obstacle_stops_it() {
 
 #[test]
 fn malformed_targets_are_errors() {
-    let mut world = World::new(crate::common::config()).expect("world");
+    let mut world = World::new(common::config()).expect("world");
     let mut q = world.initial_q_rad();
     assert!(
         world
@@ -157,11 +154,11 @@ fn light_and_medium_catalog_objects_stay_in_the_hands() {
     // The 1.2 kg box diverged with stiffer grasp damping (measured); 9 kg is the heaviest catalog
     // object whose grasp points the wrists can carry.
     for name in ["small_cardboard_box", "garbage_box", "pc_case"] {
-        let mut cfg = crate::common::config().with_catalog_object(name);
+        let mut cfg = common::config().with_catalog_object(name);
         cfg.hold_object_at_start = true;
         let mut world = World::new(cfg).expect("world");
         let q = world.initial_q_rad();
-        crate::common::hold(&mut world, &q, 1.0, 0.0, [GripCommand::Grasp; 2]);
+        common::hold(&mut world, &q, 1.0, 0.0, [GripCommand::Grasp; 2]);
         assert_eq!(world.held(), [true, true], "{name}");
         assert!(!world.ground_truth().fell, "{name}");
     }

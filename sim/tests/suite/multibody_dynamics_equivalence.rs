@@ -10,6 +10,7 @@
 //! as the five multibodies the simulator builds (trunk with a free base, each limb on a free
 //! 1 kg mount: serial chains), at random joint angles, base poses and velocities, with armature.
 
+use crate::common;
 use haul_sim::RobotModel;
 use nalgebra::{DMatrix, DVector, Isometry3, Matrix3, Quaternion, UnitQuaternion, Vector3};
 use rapier3d_f64::dynamics::MassMatrixFactorizationKind;
@@ -141,8 +142,8 @@ fn rel_err_vec(a: &DVector<f64>, b: &DVector<f64>) -> f64 {
 /// Worst relative errors (mass matrix, semi-implicit mass matrix, accelerations, `M⁻¹·b`) over `configs`
 /// random states of every multibody, the velocities scaled by `vel_scale` rad/s (m/s).
 fn compare(split: bool, configs: usize, vel_scale: f64, seed: u64) -> [f64; 4] {
-    let model = RobotModel::from_urdf_file(&crate::common::root().join("robots/hrp2/hrp2.urdf"))
-        .expect("URDF");
+    let model =
+        RobotModel::from_urdf_file(&common::root().join("robots/hrp2/hrp2.urdf")).expect("URDF");
     let (mut bodies, mut multibodies, roots) = build(&model, split);
     let mut rng = Lcg(seed);
     let dt = 1.0e-3;

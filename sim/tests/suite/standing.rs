@@ -2,15 +2,16 @@
 //! foot sensors sum to m g within 1 %, ZMP from the foot sensors on the CoM projection within
 //! 5 mm, IMU reads gravity.
 
+use crate::common;
 use haul_sim::{GripCommand, World};
 use nalgebra::{Point3, Vector3};
 
 #[test]
 fn stands_ten_seconds_with_consistent_sensors() {
-    let mut world = World::new(crate::common::config()).expect("world");
+    let mut world = World::new(common::config()).expect("world");
     let q = world.half_sitting();
     let waist0 = world.ground_truth().waist.translation.vector;
-    let err = crate::common::hold(&mut world, &q, 10.0, 0.0, [GripCommand::Keep; 2]);
+    let err = common::hold(&mut world, &q, 10.0, 0.0, [GripCommand::Keep; 2]);
     let gt = world.ground_truth();
     assert!(!gt.fell);
     // Issue 5 targets.
@@ -27,7 +28,7 @@ fn stands_ten_seconds_with_consistent_sensors() {
     let mut fz_samples = Vec::new();
     let mut zmp_mean = Vector3::zeros();
     for _ in 0..100 {
-        crate::common::hold(&mut world, &q, 0.001, 0.0, [GripCommand::Keep; 2]);
+        common::hold(&mut world, &q, 0.001, 0.0, [GripCommand::Keep; 2]);
         let s = world.sensors();
         fz_samples.push(s.ankle.iter().map(|w| w.force_n.z).sum::<f64>());
         zmp_mean += sensor_zmp(&world, &s) / 100.0;
@@ -80,7 +81,7 @@ fn stands_ten_seconds_with_consistent_sensors() {
     let mut mean = Vector3::zeros();
     let mut fz_mean = 0.0;
     for _ in 0..100 {
-        crate::common::hold(&mut world, &q, 0.001, 0.0, [GripCommand::Keep; 2]);
+        common::hold(&mut world, &q, 0.001, 0.0, [GripCommand::Keep; 2]);
         let s = world.sensors();
         mean += s.imu.accel_m_s2 / 100.0;
         fz_mean += s.ankle.iter().map(|w| w.force_n.z).sum::<f64>() / 100.0;

@@ -1,6 +1,7 @@
 //! The URDF loads in urdf-rs (an independent parser) and matches the FACTS budget: 30 revolute
 //! joints in the fixed order, 58 kg, CoM about 0.81 m high at half-sitting, the sensor frames.
 
+use crate::common;
 use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 
 fn iso(p: &urdf_rs::Pose) -> Isometry3<f64> {
@@ -58,7 +59,7 @@ fn link_poses(robot: &urdf_rs::Robot, q: &dyn Fn(&str) -> f64) -> Vec<(String, I
 // FACTS' printed 4-digit angles (0.5236 is 30 degrees as published).
 #[allow(clippy::approx_constant)]
 fn urdf_has_the_facts_layout_mass_and_com() {
-    let path = crate::common::root().join("robots/hrp2/hrp2.urdf");
+    let path = common::root().join("robots/hrp2/hrp2.urdf");
     let robot = urdf_rs::read_file(&path).expect("urdf-rs parses the file");
     let revolute: Vec<&urdf_rs::Joint> = robot
         .joints
@@ -182,9 +183,8 @@ fn urdf_has_the_facts_layout_mass_and_com() {
 
 #[test]
 fn sim_model_agrees_with_urdf_rs() {
-    let model =
-        haul_sim::RobotModel::from_urdf_file(&crate::common::root().join("robots/hrp2/hrp2.urdf"))
-            .expect("model");
+    let model = haul_sim::RobotModel::from_urdf_file(&common::root().join("robots/hrp2/hrp2.urdf"))
+        .expect("model");
     assert_eq!(model.joint_names(), expected_names());
     assert!((model.total_mass_kg() - 58.0).abs() < 1e-9);
     let q = haul_sim::robot::half_sitting(&model);

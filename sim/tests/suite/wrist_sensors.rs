@@ -1,17 +1,18 @@
 //! The wrist sensors read a held 5 kg mass within 2 % (issue 5), with torques consistent with the
 //! load's lever arm within 5 %; release drops the reading to zero.
 
+use crate::common;
 use haul_sim::{GripCommand, ObjectSource, World};
 use nalgebra::Vector3;
 
 #[test]
 fn held_five_kilograms_reads_its_weight() {
-    let mut cfg = crate::common::config();
-    cfg.object = Some(ObjectSource::Spec(Box::new(crate::common::test_box(5.0))));
+    let mut cfg = common::config();
+    cfg.object = Some(ObjectSource::Spec(Box::new(common::test_box(5.0))));
     cfg.hold_object_at_start = true;
     let mut world = World::new(cfg).expect("world");
     let q = world.initial_q_rad();
-    crate::common::hold(&mut world, &q, 1.5, 0.0, [GripCommand::Grasp; 2]);
+    common::hold(&mut world, &q, 1.5, 0.0, [GripCommand::Grasp; 2]);
     assert_eq!(world.held(), [true, true]);
     // Average 0.5 s of readings: the statics hold for the mean, while the load still sways a
     // little (a 0.2 m/s^2 sway of 5 kg is 1 N at any instant).
@@ -19,7 +20,7 @@ fn held_five_kilograms_reads_its_weight() {
     let mut t = Vector3::zeros();
     let n = 500;
     for _ in 0..n {
-        crate::common::hold(&mut world, &q, 0.001, 0.0, [GripCommand::Keep; 2]);
+        common::hold(&mut world, &q, 0.001, 0.0, [GripCommand::Keep; 2]);
         let s = world.sensors();
         assert_eq!(s.holding, [true, true]);
         let obj = world.ground_truth().object.expect("object");
@@ -57,18 +58,18 @@ fn held_five_kilograms_reads_its_weight() {
     let names = world.joint_names();
     let roll = |n: &str| names.iter().position(|x| x == n).expect("joint");
     let (l, r) = (roll("LARM_JOINT1"), roll("RARM_JOINT1"));
-    crate::common::hold(&mut world, &q, 0.001, 0.0, [GripCommand::Release; 2]);
+    common::hold(&mut world, &q, 0.001, 0.0, [GripCommand::Release; 2]);
     assert_eq!(world.sensors().holding, [false, false]);
     for k in 1..=300 {
         let mut qk = q.clone();
         qk[l] += 0.3 * k as f64 / 300.0;
         qk[r] -= 0.3 * k as f64 / 300.0;
-        crate::common::hold(&mut world, &qk, 0.001, 0.0, [GripCommand::Keep; 2]);
+        common::hold(&mut world, &qk, 0.001, 0.0, [GripCommand::Keep; 2]);
     }
     let mut open = q.clone();
     open[l] += 0.3;
     open[r] -= 0.3;
-    crate::common::hold(&mut world, &open, 0.7, 0.0, [GripCommand::Keep; 2]);
+    common::hold(&mut world, &open, 0.7, 0.0, [GripCommand::Keep; 2]);
     let obj = world.ground_truth().object.expect("object");
     assert!(obj.floor.points > 0, "the released load is on the floor");
     let s = world.sensors();
