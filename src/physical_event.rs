@@ -40,7 +40,8 @@ pub const LIFT_EVENT_WINDOW_S: f64 = 0.010;
 /// risen only a few tenths of a millimetre at the verdict (measured: 0.18 mm on the garbage box)
 /// and the force criterion above comes first; this one covers a lift that jumps.
 pub const LIFT_EVENT_M: f64 = 0.001;
-/// Tilt onset: the object tipped *forward* (its z axis turned towards +x, the push direction of
+/// Tilted (the mark that confirms a tilt; its time is the onset, [`TILT_REST_RATE_RAD_S`]): the
+/// object tipped *forward* (its z axis turned towards +x, the push direction of
 /// the tilt/slide probe, as β of eq. 16) more than 0.002 rad beyond the least forward pitch it
 /// had since the probe start (0.1°: at the catalog's grasp heights of 0.65-1.0 m, 1.3-2 mm of hand
 /// motion, a tenth of the eq. (20) threshold θ_h,th). Signed and from the running minimum, so
@@ -49,6 +50,29 @@ pub const LIFT_EVENT_M: f64 = 0.001;
 /// (issue 12: the leaving-floor pull had tipped objects, and their settling counted as the
 /// tilt, 3-4 s before the push tipped them).
 pub const TILT_EVENT_RAD: f64 = 0.002;
+/// The tilt's onset, found back from the [`TILT_EVENT_RAD`] mark (which confirms the object
+/// tipped): the first sample whose forward pitch rate reached [`TILT_ONSET_RATE_RAD_S`] after the
+/// object last rested, its pitch rate under this for [`TILT_REST_S`] (both over
+/// [`TILT_ONSET_WINDOW_S`]). Since the tilt/slide probe tests θ̇_h over a 0.2 s window too
+/// (`spo::tilt_slide`, "Two windows"), it decides at about 1 mrad of real tilt: the 2 mrad mark
+/// was no longer the onset. Measured on issue 12's sweep box 224 (seed 2): the pitch crept
+/// 0.04 mrad/s under the ramping push, rose from 13.00 s at 2-6 mrad/s, the verdict came at
+/// 13.17 s (0.9 mrad), the unloaded push stopped the tip at 1.1 mrad, and the object crept on at
+/// 0.6-1.7 mrad/s to the mark at 14.05 s: timed from the mark, the verdict was "0.88 s early",
+/// and timed back from it while the rate stayed over 1 mrad/s, it would stop in that creep.
+/// Timing from the least pitch fails too: an object the leaving-floor pull left tipped
+/// undershoots as it settles (box 26 of seed 1: to −0.5 mrad, then at rest near +0.02 mrad), so
+/// it stands "0.5 mrad past its least pitch" from 2 s before the push tips it. A rest is
+/// 0.3 mrad/s: three times the at-rest jitter over 10 ms (1e-6 rad), five times the creep under
+/// the ramping push; 0.1 s of it is ten ticks of quasi-static holding.
+pub const TILT_REST_RATE_RAD_S: f64 = 0.0003;
+/// How long the pitch rate must stay under [`TILT_REST_RATE_RAD_S`] to count as a rest, s.
+pub const TILT_REST_S: f64 = 0.1;
+/// The forward pitch rate that starts a tilt, rad/s, over [`TILT_ONSET_WINDOW_S`]: ten times the
+/// at-rest jitter (1e-6 rad over 10 ms), 25 times the creep under the ramping push.
+pub const TILT_ONSET_RATE_RAD_S: f64 = 0.001;
+/// Window of the rate in [`TILT_ONSET_RATE_RAD_S`], s.
+pub const TILT_ONSET_WINDOW_S: f64 = 0.010;
 /// Slide onset: the object frame's origin (the centre of its footprint) moved more than 0.5 mm
 /// horizontally while the tilt stayed under [`TILT_EVENT_RAD`]. A pure tilt about a bottom edge
 /// moves that origin horizontally by only c (1 - cos θ) (c = the origin's distance from the
@@ -231,7 +255,8 @@ pub fn spo_latencies(verdicts: &[VerdictRecord], samples: &[ObjectSample]) -> Ve
                 })?;
                 let onset = match e {
                     PhysicalEvent::Slide => slide_onset(record, seen),
-                    _ => seen,
+                    PhysicalEvent::Tilt => tilt_onset(record, seen),
+                    PhysicalEvent::Lift => seen,
                 };
                 Some(record[onset].time_s)
             });
@@ -262,4 +287,38 @@ fn slide_onset(record: &[ObjectSample], seen: usize) -> usize {
         onset -= 1;
     }
     if onset == seen { seen } else { onset + 1 }
+}
+
+/// The start of the tilt confirmed at `record[seen]` ([`TILT_REST_RATE_RAD_S`]): the first sample
+/// up to `seen` whose forward pitch rate reached [`TILT_ONSET_RATE_RAD_S`] after the last rest
+/// (the rate under [`TILT_REST_RATE_RAD_S`] in magnitude for [`TILT_REST_S`]) that ended before
+/// it; without a rest, the first such sample of the record; `seen` when none reached it.
+fn tilt_onset(record: &[ObjectSample], seen: usize) -> usize {
+    let rate_rad_s = |k: usize| {
+        let t = record[k].time_s - TILT_ONSET_WINDOW_S + 1e-9;
+        let j = record[..k].partition_point(|s| s.time_s < t);
+        let dt = record[k].time_s - record[j].time_s;
+        let d = record[k].forward_pitch_rad() - record[j].forward_pitch_rad();
+        if dt > 0.0 { d / dt } else { 0.0 }
+    };
+    let rate: Vec<f64> = (0..=seen).map(rate_rad_s).collect();
+    // The end of the last rest before `seen`: walking back, the first sample at which the rate
+    // had stayed at rest for TILT_REST_S.
+    let mut rest_end = None;
+    let mut rest_from = None;
+    for k in (0..seen).rev() {
+        if rate[k].abs() < TILT_REST_RATE_RAD_S {
+            let from = *rest_from.get_or_insert(k);
+            if record[from].time_s - record[k].time_s >= TILT_REST_S - 1e-9 {
+                rest_end = Some(from);
+                break;
+            }
+        } else {
+            rest_from = None;
+        }
+    }
+    let start = rest_end.map_or(0, |r| r + 1);
+    (start..=seen)
+        .find(|&k| rate[k] >= TILT_ONSET_RATE_RAD_S)
+        .unwrap_or(seen)
 }

@@ -34,7 +34,7 @@ use crate::data::{
 pub use crate::physical_event::{
     LIFT_EVENT_FLOOR_FRACTION, LIFT_EVENT_M, LIFT_EVENT_WINDOW_S, ObjectSample, PhysicalEvent,
     SLIDE_EVENT_M, SLIDE_ONSET_SPEED_M_S, SLIDE_ONSET_WINDOW_S, SpoLatency, TILT_EVENT_RAD,
-    spo_latencies,
+    TILT_ONSET_RATE_RAD_S, TILT_ONSET_WINDOW_S, TILT_REST_RATE_RAD_S, TILT_REST_S, spo_latencies,
 };
 use crate::sim_robot::SimRobot;
 use crate::world::{World, WorldHook};

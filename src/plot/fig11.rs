@@ -26,7 +26,9 @@ fn slope_trace(
     let mut out = Vec::new();
     for x in s {
         w.push(x.time_s, f(x));
-        if let Some(k) = w.slope() {
+        if w.full()
+            && let Some(k) = w.slope()
+        {
             out.push((x.time_s, k));
         }
     }
@@ -101,7 +103,7 @@ pub fn build(record: &MissionRecord) -> Option<Figure> {
     let window_s = verdict_value(v, "rate_window_s").unwrap_or(0.1);
     let rate_line = |name: &str, label: &str, unit: &str| {
         verdict_value(v, name).map(|th| Marker {
-            label: format!("{label} = {th:.4} {unit} (rate test, Table I)"),
+            label: format!("{label} = {th:.4} {unit} (rate test over {window_s:.2} s, Table I)"),
             value: th,
             color: THRESHOLD,
         })

@@ -14,7 +14,8 @@ use std::time::Instant;
 
 use haul::sim_world::{
     LIFT_EVENT_FLOOR_FRACTION, LIFT_EVENT_WINDOW_S, ObjectSample, PhysicalEvent, SLIDE_EVENT_M,
-    TILT_EVENT_RAD, spo_latencies,
+    TILT_EVENT_RAD, TILT_ONSET_RATE_RAD_S, TILT_ONSET_WINDOW_S, TILT_REST_RATE_RAD_S, TILT_REST_S,
+    spo_latencies,
 };
 use haul_behaviors::leaves::VerdictRecord;
 use nalgebra::Vector3;
@@ -227,16 +228,9 @@ fn check_decision(object: &str) {
         let latency = v["latency_s"]
             .as_f64()
             .unwrap_or_else(|| panic!("{object}: no physical event for {v}\n{trace}"));
-        // A tilt may come up to 30 ms before the ground truth's 2 mrad mark: the rate test
-        // fires once the object turns at 0.01 rad/s, and with the grip's deflection put back
-        // into θ_h (issue 12) it sees the turn at 1.6-1.7 mrad (measured on the four pivot
-        // objects, 17-21 ms early): a tilt in progress, not a guess (tests/suite/probe_statics_sim.rs,
-        // `TILT_EARLY_S`, argues the bound).
-        let early_s = if v["event"] == "tilt" { 0.03 } else { 0.0 };
-        assert!(
-            latency >= -early_s,
-            "{object}: verdict before the event: {v}"
-        );
+        // Every event is timed from its onset (the tilt's since the probe decides over 0.2 s at
+        // about 1 mrad, `haul::physical_event::TILT_REST_RATE_RAD_S`), so no verdict comes first.
+        assert!(latency >= 0.0, "{object}: verdict before the event: {v}");
     }
     if expected == "lift" {
         // Saturation (Sec. III-C): the hands carry the weight when the floor lets go. The
@@ -380,13 +374,35 @@ fn the_latency_is_measured_from_the_first_sample_past_the_threshold() {
         .event_s
         .expect("slide seen");
     assert!(e > 3.004 - 1e-9 && e <= 3.005 + 1e-9, "{e}");
-    // A tilt at 0.01 rad/s from 1 s passes 0.002 rad at 1.2 s.
+    // A tilt at 0.01 rad/s from 1 s passes 0.002 rad at 1.2 s, which confirms it; its onset is
+    // where its pitch rate over the last 10 ms reached 1 mrad/s (TILT_ONSET_RATE_RAD_S), 1 ms in.
     let tilt = track(0.0, 2.0, |t| {
         sample(t, 0.0, 0.01 * (t - 1.0).max(0.0), 0.0, 100.0)
     });
     let l = spo_latencies(&[verdict("tilt", 0.5, 1.3)], &tilt);
     let e = l[0].event_s.expect("tilt seen");
-    assert!(e > 1.2 - 1e-9 && e <= 1.201 + 1e-9, "{e}");
+    assert!(e > 1.001 - 1e-9 && e <= 1.002 + 1e-9, "{e}");
+    // Sweep box 224 (issue 12, seed 2), in shape: a creep of 0.04 mrad/s, a tip at 5 mrad/s from
+    // 3 s stopped at 1.1 mrad by the verdict's unloading, then a creep at 1 mrad/s on past the
+    // 2 mrad mark (4.1 s). The onset is the tip's, not the last creep's.
+    let tip = |t: f64| {
+        let creep = 4e-5 * t.min(3.0);
+        let tipped = (0.005 * (t - 3.0).max(0.0)).min(0.001);
+        creep + tipped + 0.001 * (t - 3.2).max(0.0)
+    };
+    let s = track(0.0, 5.0, |t| sample(t, 0.0, tip(t), 0.0, 100.0));
+    let l = spo_latencies(&[verdict("tilt", 0.5, 3.17)], &s);
+    let e = l[0].event_s.expect("tilt seen");
+    assert!(e > 3.0 - 1e-9 && e <= 3.003 + 1e-9, "{e}");
+    assert!((l[0].latency_s.unwrap() - (3.17 - e)).abs() < 1e-12);
+    // No tip past the 2 mrad mark, no tilt: a tip of 1.5 mrad that stops.
+    let short = track(0.0, 5.0, |t| {
+        sample(t, 0.0, (0.005 * (t - 3.0).max(0.0)).min(0.0015), 0.0, 100.0)
+    });
+    assert_eq!(
+        spo_latencies(&[verdict("tilt", 0.5, 3.17)], &short)[0].event_s,
+        None
+    );
     // A tilt is not a slide, and a slide is not a tilt.
     assert_eq!(
         spo_latencies(&[verdict("slide", 0.5, 1.3)], &tilt)[0].event_s,
@@ -396,13 +412,15 @@ fn the_latency_is_measured_from_the_first_sample_past_the_threshold() {
         spo_latencies(&[verdict("tilt", 0.5, 1.3)], &slide)[0].event_s,
         None
     );
-    // SLIDE_EVENT_M and TILT_EVENT_RAD are the values the comments above assume.
+    // The thresholds are the values the comments above assume.
     assert_eq!((SLIDE_EVENT_M, TILT_EVENT_RAD), (0.0005, 0.002));
+    assert_eq!((TILT_ONSET_RATE_RAD_S, TILT_ONSET_WINDOW_S), (0.001, 0.01));
+    assert_eq!((TILT_REST_RATE_RAD_S, TILT_REST_S), (0.0003, 0.1));
 }
 
 /// Issue 12: an object the leaving-floor pull had tipped forward settles back while the
 /// tilt/slide probe starts; that is no tilt. Its tilt counts from where it settled: pushed from
-/// 3 s at 0.01 rad/s, it is 2 mrad past its settled pitch at 3.2 s.
+/// 3 s at 0.01 rad/s, it is 2 mrad past its settled pitch at 3.2 s, and began to tip at 3.0 s.
 #[test]
 fn an_object_settling_back_after_a_probe_tipped_it_is_not_a_tilt() {
     // Tipped 4 mrad at the probe start (0.5 s), upright again by 1.5 s, then pushed over.
@@ -416,7 +434,24 @@ fn an_object_settling_back_after_a_probe_tipped_it_is_not_a_tilt() {
     let s = track(0.0, 4.0, |t| sample(t, 0.0, pitch(t), 0.0, 100.0));
     let l = spo_latencies(&[verdict("tilt", 0.5, 3.3)], &s);
     let e = l[0].event_s.expect("tilt seen");
-    assert!(e > 3.2 - 1e-9 && e <= 3.201 + 1e-9, "{e}");
+    assert!(e > 3.001 - 1e-9 && e <= 3.002 + 1e-9, "{e}");
+    // Settling with an undershoot (sweep box 26 of seed 1): down to -0.5 mrad at 1.5 s, back up
+    // at 5.2 mrad/s to rest at +0.02 mrad from 1.6 s, so 0.52 mrad past its least pitch while
+    // it rests. The rebound is not the tilt's onset; the push's, at 3.0 s, is.
+    let undershoot = |t: f64| {
+        if t < 1.5 {
+            0.0045 * (1.5 - t) - 0.0005
+        } else if t < 1.6 {
+            -0.0005 + 0.0052 * (t - 1.5)
+        } else {
+            0.00002 + 0.01 * (t - 3.0).max(0.0)
+        }
+    };
+    let s = track(0.0, 4.0, |t| sample(t, 0.0, undershoot(t), 0.0, 100.0));
+    let e = spo_latencies(&[verdict("tilt", 0.5, 3.3)], &s)[0]
+        .event_s
+        .expect("tilt seen");
+    assert!(e > 3.001 - 1e-9 && e <= 3.002 + 1e-9, "{e}");
     // Settling alone (no push) is neither a tilt nor a slide.
     let settle = track(0.0, 2.0, |t| {
         sample(t, 0.0, 0.004 * (1.5 - t).max(0.0), 0.0, 100.0)

@@ -74,19 +74,8 @@ fn check_tipped(file: &str, strategy: &str, tip: &str) {
     assert_eq!(j["strategy"], strategy, "{file}");
     let ts = probe(&j, "tilt_slide");
     let l = latency(ts);
-    assert!(
-        (-TILT_EARLY_S..=0.2).contains(&l),
-        "{file}: tilt/slide latency {l} s"
-    );
+    assert!((0.0..=0.2).contains(&l), "{file}: tilt/slide latency {l} s");
 }
-
-/// How early a tilt verdict may come before the ground truth's tilt onset, s. The simulator
-/// calls the tilt at 2 mrad past the least pitch (`haul::sim_world::TILT_EVENT_RAD`); the rate
-/// test fires once the object turns at β̇_th = 0.01 rad/s, and since the grip's deflection is
-/// put back into θ_h (issue 12) it sees the turn as it happens, 8-17 ms before the 2 mrad mark
-/// (measured). 30 ms at the slowest tilt that fires, 0.01 rad/s, is 0.3 mrad: the object has
-/// tipped at least 1.7 mrad at the verdict, a tilt in progress, not a guess.
-const TILT_EARLY_S: f64 = 0.03;
 
 /// A liftable object's decision: lifted, with the floor letting go within 0.2 s before the
 /// verdict; returns the summary and the verdict's entry.
@@ -218,10 +207,7 @@ fn check_tilts_under_push(file: &str) {
     assert_eq!(ts["verdict"], "tilt", "{file}: {ts}");
     assert_eq!(j["strategy"], "pivot", "{file}");
     let l = latency(ts);
-    assert!(
-        (-TILT_EARLY_S..=0.2).contains(&l),
-        "{file}: tilt latency {l} s"
-    );
+    assert!((0.0..=0.2).contains(&l), "{file}: tilt latency {l} s");
 }
 
 #[test]

@@ -48,7 +48,16 @@ key_motion:
   probe: tilt_slide
   verdict: tilt
   # Table I: (x_dot_th, *, 0, 0, beta_dot_th, *) with x_dot_th, beta_dot_th > eps.
-  rate: { v: [">0", "*", 0, 0, ">$betadot_th", "*"], epsilon: "$betadot_th" }
+  # Over the probe's 0.1 s window, and over 0.2 s with the threshold the same noise budget
+  # allows there (spo::tilt_slide, "Two windows"): a heavy object tips at a few mrad/s at first
+  # (at 3-8 mrad/s for 0.2 s, 12-24 kg boxes of issue 12's sweep), and one whose tipping force
+  # is just under the push cap keeps that pace. Over the long window x is "*": at such a pace
+  # the hands' x lags the object's turn (x_dot_h stayed under 0.1 mm/s for 0.25 s while theta_h
+  # rose at 4-8 mrad/s, sweep box 417), so ">0" held the verdict back 80 ms; the turn alone is
+  # the key motion there, and a slide is tested first (push, priority 2).
+  rate:
+    - { v: [">0", "*", 0, 0, ">$betadot_th", "*"], epsilon: "$betadot_th" }
+    - { v: ["*", "*", 0, 0, ">$betadot_th_long", "*"], epsilon: "$betadot_th_long", window_s: "$long_window_s" }
   # Sec. III-B 3: theta_h > theta_h,th.
   displacement: { v: ["*", "*", "*", "*", ">$theta_h_th", "*"] }
 grasp: highest               # Sec. III-D 2 / Fig. 6: tilting needs less force high

@@ -11,7 +11,11 @@ key_motion:
   # (x_dot_h - h beta_dot_h): a tilt about a bottom edge does not move the object there, so the
   # slide line needs only the margin xdot_mrg, not the h beta_dot_th a tilt adds at the grasp
   # (xdot_th); a slow slide (heavy, on casters) is seen as soon as it moves xdot_mrg.
-  rate: { v: [">$xdot_mrg", "*", 0, 0, 0, "*"], epsilon: "$betadot_th", at: floor }
+  # Also over the long window with its thresholds (spo::tilt_slide, "Two windows"): a heavy
+  # slide on casters accelerates so slowly that it reaches xdot_mrg 0.2-0.25 s after it moves.
+  rate:
+    - { v: [">$xdot_mrg", "*", 0, 0, 0, "*"], epsilon: "$betadot_th", at: floor }
+    - { v: [">$xdot_mrg_long", "*", 0, 0, 0, "*"], epsilon: "$betadot_th_long", at: floor, window_s: "$long_window_s" }
   # Sec. III-B 3: x_h > x_h,th while theta_h < theta_h,th.
   displacement: { v: [">$x_h_th", "*", "*", "*", "<$theta_h_th", "*"] }
 grasp: lowest                # Sec. III-D 2 / Fig. 6: pushing is more stable low

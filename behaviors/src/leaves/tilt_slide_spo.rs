@@ -232,6 +232,7 @@ impl TiltSlideSpo {
         let Some(v) = v else {
             return Ok(Status::Running);
         };
+        let (betadot_th, xdot_mrg) = m.config.tilt_slide.rate_thresholds(v.rate_window_s);
         m.record.verdicts.push(VerdictRecord {
             probe: "tilt_slide".into(),
             verdict: v.verdict.clone(),
@@ -245,8 +246,9 @@ impl TiltSlideSpo {
                 ("grasp_height_m".into(), run.thresholds.grasp_height_m),
                 ("by_rate".into(), f64::from(u8::from(v.by_rate))),
                 // The rate test of Table I, as it decided (Fig. 11 draws it): the slopes at
-                // the verdict and their thresholds, ẋ_th = h β̇_th + ẋ_mrg at the grasp and
-                // ẋ_mrg at floor level, where ẋ_h − h θ̇_h is compared (spo::tilt_slide).
+                // the verdict over the deciding pattern's window and the thresholds of that
+                // window, ẋ_th = h β̇_th + ẋ_mrg at the grasp and ẋ_mrg at floor level, where
+                // ẋ_h − h θ̇_h is compared (spo::tilt_slide, "Two windows").
                 ("xdot_m_s".into(), v.xdot_m_s.unwrap_or(f64::NAN)),
                 (
                     "xdot_floor_m_s".into(),
@@ -255,21 +257,17 @@ impl TiltSlideSpo {
                         _ => f64::NAN,
                     },
                 ),
-                ("xdot_mrg_m_s".into(), m.config.tilt_slide.xdot_mrg_m_s),
+                ("xdot_mrg_m_s".into(), xdot_mrg),
                 (
                     "thetadot_rad_s".into(),
                     v.thetadot_rad_s.unwrap_or(f64::NAN),
                 ),
                 (
                     "xdot_th_m_s".into(),
-                    run.thresholds.grasp_height_m * m.config.tilt_slide.betadot_th_rad_s
-                        + m.config.tilt_slide.xdot_mrg_m_s,
+                    run.thresholds.grasp_height_m * betadot_th + xdot_mrg,
                 ),
-                (
-                    "betadot_th_rad_s".into(),
-                    m.config.tilt_slide.betadot_th_rad_s,
-                ),
-                ("rate_window_s".into(), m.config.tilt_slide.window_s),
+                ("betadot_th_rad_s".into(), betadot_th),
+                ("rate_window_s".into(), v.rate_window_s),
             ],
         });
         unload_after_verdict(&mut m.controller, UNLOAD_RAMP_S)?;

@@ -13,7 +13,7 @@ pub struct Candidate {
     pub verdict: String,
     /// Strategy priority (lower first).
     pub priority: u32,
-    rate: Option<ResolvedPattern>,
+    rate: Vec<ResolvedPattern>,
     displacement: Option<ResolvedPattern>,
 }
 
@@ -29,8 +29,11 @@ pub struct KeyMotionMatcher {
 pub struct Match<'a> {
     /// The candidate matched.
     pub candidate: &'a Candidate,
-    /// Whether the rate pattern (eqs. 6-9) matched.
+    /// Whether a rate pattern (eqs. 6-9) matched.
     pub by_rate: bool,
+    /// The window of the rate pattern that matched, s (`None`: the probe's own, or no match
+    /// by rate).
+    pub rate_window_s: Option<f64>,
     /// Whether the displacement pattern (Sec. III-B 3) matched.
     pub by_displacement: bool,
 }
@@ -53,9 +56,22 @@ impl KeyMotionMatcher {
                     .transpose()
                     .map_err(|m| StrategyError::new(&s.name, format!("key_motion.{what}: {m}")))
             };
-            let rate = bind(&k.rate, "rate")?;
+            let rate = k
+                .rate
+                .iter()
+                .enumerate()
+                .map(|(i, p)| {
+                    let what = if k.rate.len() == 1 {
+                        "rate".to_string()
+                    } else {
+                        format!("rate[{i}]")
+                    };
+                    p.resolve(params)
+                        .map_err(|m| StrategyError::new(&s.name, format!("key_motion.{what}: {m}")))
+                })
+                .collect::<Result<Vec<_>, _>>()?;
             let displacement = bind(&k.displacement, "displacement")?;
-            if rate.is_none() && displacement.is_none() {
+            if rate.is_empty() && displacement.is_none() {
                 return Err(StrategyError::new(
                     &s.name,
                     "key_motion needs a `rate` or a `displacement` pattern",
@@ -88,11 +104,36 @@ impl KeyMotionMatcher {
         &self.candidates
     }
 
-    /// Eq. (9) in priority order: the first candidate whose rate pattern matches `rate` or
-    /// whose displacement pattern matches `displacement`; `None` when none does.
+    /// The distinct rate windows the candidates' patterns name, s, in increasing order (a
+    /// pattern without `window_s` uses the probe's own and is not listed).
+    pub fn rate_windows_s(&self) -> Vec<f64> {
+        let mut w: Vec<f64> = self
+            .candidates
+            .iter()
+            .flat_map(|c| c.rate.iter().filter_map(ResolvedPattern::window_s))
+            .collect();
+        w.sort_by(f64::total_cmp);
+        w.dedup();
+        w
+    }
+
+    /// Eq. (9) in priority order, every rate pattern compared with the same rates `rate`
+    /// (a probe with one window; see [`KeyMotionMatcher::verdict_windowed`]).
     pub fn verdict(&self, rate: &Measured, displacement: &Measured) -> Option<Match<'_>> {
+        self.verdict_windowed(|_| *rate, displacement)
+    }
+
+    /// Eq. (9) in priority order: the first candidate one of whose rate patterns matches the
+    /// rates over its window, `rate_at(window_s)` (`None`: the probe's own window), or whose
+    /// displacement pattern matches `displacement`; `None` when none does.
+    pub fn verdict_windowed(
+        &self,
+        rate_at: impl Fn(Option<f64>) -> Measured,
+        displacement: &Measured,
+    ) -> Option<Match<'_>> {
         self.candidates.iter().find_map(|c| {
-            let by_rate = c.rate.as_ref().is_some_and(|p| p.matches(rate));
+            let matched = c.rate.iter().find(|p| p.matches(&rate_at(p.window_s())));
+            let by_rate = matched.is_some();
             let by_displacement = c
                 .displacement
                 .as_ref()
@@ -100,6 +141,7 @@ impl KeyMotionMatcher {
             (by_rate || by_displacement).then_some(Match {
                 candidate: c,
                 by_rate,
+                rate_window_s: matched.and_then(ResolvedPattern::window_s),
                 by_displacement,
             })
         })

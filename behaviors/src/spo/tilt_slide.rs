@@ -35,6 +35,24 @@
 //! the onset (see [`crate::spo::slope_window`]), plus one sample period: 0.1 s + 0.01 s with the
 //! defaults and the 10 ms tree tick, inside issue 4's 0.2 s.
 //!
+//! # Two windows: slow onsets
+//! That bound needs the rate to *reach* its threshold. Two kinds of onset do so late (issue 12's
+//! sweeps, seeds 1 and 2):
+//! * a heavy slide on casters accelerates at 0.03-0.05 m/s², so the floor-level rate reaches
+//!   ẋ_mrg = 3 mm/s 0.2-0.25 s after the object moves;
+//! * an object whose tipping force is within 1-2 % under the push cap tips with a moment
+//!   excess of that 1-2 %: θ̇_h stayed at 0.005-0.006 rad/s for 0.4 s and reached
+//!   β̇_th = 0.01 rad/s 0.3-0.5 s after the tilt began.
+//!
+//! A longer window sees a smaller rate above the same noise: the slope's standard deviation is
+//! σ √(12 Δt / W) / W, so it falls as W^{-3/2}, and the same 5 σ budget allows a threshold
+//! (0.1 / 0.2)^{3/2} = 0.35 times as large over 0.2 s. So the strategies list a second rate
+//! pattern, the same motion over `$long_window_s` with `$betadot_th_long` and `$xdot_mrg_long`
+//! (`trees/strategies/push.yaml`, `pivot.yaml`); the short one still answers a fast onset first
+//! (at most 0.1 s), the long one a slow onset at most 0.2 s after it reaches the long
+//! threshold. Only one window (0.2 s for both, the old thresholds halved for the slide) made
+//! the catalog's tilts 40-90 ms later and the cupboard fall in the reach-limit pivot test.
+//!
 //! # Noise
 //! The LS slope over N samples spanning W has standard deviation σ √(12/N) / W; with W = 0.1 s
 //! and N = 10 that is 11 σ, so β̇_th = 0.01 rad/s stays 5 σ above noise for σ_θ ≤ 0.2 mrad.
@@ -47,7 +65,7 @@
 
 use super::error::{SpoError, check_sample};
 use super::key_motion_matcher::KeyMotionMatcher;
-use super::slope_window::SlopeWindow;
+use super::rate_bank::RateBank;
 use crate::strategy::{GRASP_HEIGHT_PARAM, Params, StrategySet};
 
 /// Probe name in strategy YAML.
@@ -66,6 +84,15 @@ pub struct TiltSlideConfig {
     /// Margin ẋ_mrg of the slide rate threshold above the tilt line, m/s (default 0.003; with
     /// β̇_th = 0.01 the slide threshold is 0.0095 m/s at a 0.65 m grasp).
     pub xdot_mrg_m_s: f64,
+    /// The long rate window, s, for slow onsets (default 0.2; bound as `$long_window_s`, module
+    /// doc "Two windows").
+    pub long_window_s: f64,
+    /// β̇_th over the long window, rad/s (default 0.004: the 5 σ budget of `betadot_th_rad_s`
+    /// at 0.2 mrad of θ_h noise, 0.01 × (0.1 / 0.2)^{3/2} = 0.0035, rounded up).
+    pub betadot_th_long_rad_s: f64,
+    /// ẋ_mrg over the long window, m/s (default 0.0015: the noise law gives 0.003 × 0.354 =
+    /// 0.0011; 0.0015 keeps 8 σ of the sim's HRP-2-class noise, module doc "Noise").
+    pub xdot_mrg_long_m_s: f64,
 }
 
 impl Default for TiltSlideConfig {
@@ -74,14 +101,44 @@ impl Default for TiltSlideConfig {
             window_s: 0.1,
             betadot_th_rad_s: 0.01,
             xdot_mrg_m_s: 0.003,
+            long_window_s: 0.2,
+            betadot_th_long_rad_s: 0.004,
+            xdot_mrg_long_m_s: 0.0015,
+        }
+    }
+}
+
+impl TiltSlideConfig {
+    /// Whether every field is positive and finite.
+    pub fn is_valid(&self) -> bool {
+        [
+            self.window_s,
+            self.betadot_th_rad_s,
+            self.xdot_mrg_m_s,
+            self.long_window_s,
+            self.betadot_th_long_rad_s,
+            self.xdot_mrg_long_m_s,
+        ]
+        .iter()
+        .all(|v| v.is_finite() && *v > 0.0)
+    }
+
+    /// The rate thresholds `(β̇_th rad/s, ẋ_mrg m/s)` that go with a rate window of
+    /// `window_s`: the long ones for [`TiltSlideConfig::long_window_s`], else the probe's.
+    pub fn rate_thresholds(&self, window_s: f64) -> (f64, f64) {
+        if window_s == self.long_window_s {
+            (self.betadot_th_long_rad_s, self.xdot_mrg_long_m_s)
+        } else {
+            (self.betadot_th_rad_s, self.xdot_mrg_m_s)
         }
     }
 }
 
 /// The `$parameters` of a tilt/slide key motion (module doc), from the robot model and the
 /// operator settings only: `x_h_th` (m) and `theta_h_th` (rad) of eq. (20), `betadot_th`
-/// (rad/s), `xdot_mrg` (m/s), `xdot_th = h β̇_th + ẋ_mrg` (m/s, the slide line at the grasp)
-/// and `grasp_height` (h, m, for `at: floor` patterns).
+/// (rad/s), `xdot_mrg` (m/s), `xdot_th = h β̇_th + ẋ_mrg` (m/s, the slide line at the grasp),
+/// `grasp_height` (h, m, for `at: floor` patterns), and for the long window `long_window_s`
+/// (s), `betadot_th_long` (rad/s) and `xdot_mrg_long` (m/s).
 pub fn rate_params(
     x_h_th_m: f64,
     theta_h_th_rad: f64,
@@ -93,6 +150,9 @@ pub fn rate_params(
     p.insert("theta_h_th".into(), theta_h_th_rad);
     p.insert("betadot_th".into(), config.betadot_th_rad_s);
     p.insert("xdot_mrg".into(), config.xdot_mrg_m_s);
+    p.insert("long_window_s".into(), config.long_window_s);
+    p.insert("betadot_th_long".into(), config.betadot_th_long_rad_s);
+    p.insert("xdot_mrg_long".into(), config.xdot_mrg_long_m_s);
     // The slide rate threshold at the grasp sits above the tilt line ẋ_h = h θ̇_h (module doc).
     p.insert(
         "xdot_th".into(),
@@ -130,6 +190,9 @@ pub struct TiltSlideVerdict {
     pub xdot_m_s: Option<f64>,
     /// θ̇_h estimate, rad/s, when the window was ready.
     pub thetadot_rad_s: Option<f64>,
+    /// The window of the rates above, s: the deciding pattern's own when it matched by rate,
+    /// else the probe's.
+    pub rate_window_s: f64,
     /// Whether the rate pattern matched (onset detection).
     pub by_rate: bool,
     /// Whether the displacement pattern matched (paper's thresholds).
@@ -140,8 +203,8 @@ pub struct TiltSlideVerdict {
 #[derive(Clone, Debug)]
 pub struct TiltSlideDetector {
     matcher: KeyMotionMatcher,
-    x_win: SlopeWindow,
-    th_win: SlopeWindow,
+    /// Slopes of (Δx_h, Δθ_h) over the probe's window and each window a pattern names.
+    rates: RateBank<2>,
     start: Option<(f64, f64)>,
     last: Option<(f64, f64, f64)>,
     verdict: Option<TiltSlideVerdict>,
@@ -156,7 +219,7 @@ impl TiltSlideDetector {
         th: TiltSlideThresholds,
     ) -> Result<TiltSlideDetector, SpoError> {
         let ok = |v: f64| v.is_finite() && v > 0.0;
-        if !ok(config.window_s) || !ok(config.betadot_th_rad_s) || !ok(config.xdot_mrg_m_s) {
+        if !config.is_valid() {
             return Err(SpoError::new(
                 PROBE,
                 format!("config {config:?} must be positive"),
@@ -171,10 +234,10 @@ impl TiltSlideDetector {
         let params = rate_params(th.x_h_th_m, th.theta_h_th_rad, &config, th.grasp_height_m);
         let matcher = KeyMotionMatcher::new(set, PROBE, &params)
             .map_err(|e| SpoError::new(PROBE, e.to_string()))?;
+        let rates = RateBank::new(config.window_s, &matcher.rate_windows_s());
         Ok(TiltSlideDetector {
             matcher,
-            x_win: SlopeWindow::new(config.window_s),
-            th_win: SlopeWindow::new(config.window_s),
+            rates,
             start: None,
             last: None,
             verdict: None,
@@ -200,21 +263,28 @@ impl TiltSlideDetector {
         let (x0, th0) = *self.start.get_or_insert((x_h_m, theta_h_rad));
         let (dx, dth) = (x_h_m - x0, theta_h_rad - th0);
         self.last = Some((t_s, dx, dth));
-        self.x_win.push(t_s, dx);
-        self.th_win.push(t_s, dth);
+        self.rates.push(t_s, &[dx, dth]);
         // The rates only over a whole window: over its first half (ready, 6 samples) the slope's
         // noise is 2.5 times that of a full one (σ √(12/N) / W), and with the sim's HRP-2-class
         // noise the floor-level rate ẋ_h − h θ̇_h crossed ẋ_mrg there on two tipping boxes of
         // the 500-box sweep, 0.05 s into the push. No motion the push causes starts that early.
-        let full = self.x_win.full() && self.th_win.full();
-        let (xd, thd) = if full {
-            (self.x_win.slope(), self.th_win.slope())
-        } else {
-            (None, None)
+        let rates = &self.rates;
+        let slopes = |w: Option<f64>| -> (Option<f64>, Option<f64>) {
+            match rates.windows(w) {
+                Some([x, th]) if x.full() && th.full() => (x.slope(), th.slope()),
+                _ => (None, None),
+            }
         };
-        let rate = [xd, None, None, None, thd, None];
+        let rate_at = |w: Option<f64>| {
+            let (xd, thd) = slopes(w);
+            [xd, None, None, None, thd, None]
+        };
         let disp = [Some(dx), None, None, None, Some(dth), None];
-        if let Some(m) = self.matcher.verdict(&rate, &disp) {
+        if let Some(m) = self.matcher.verdict_windowed(rate_at, &disp) {
+            // The rates shown are those the deciding pattern compared (its own window when it
+            // matched by rate), else the probe's own.
+            let window = m.rate_window_s;
+            let (xd, thd) = slopes(window);
             self.verdict = Some(TiltSlideVerdict {
                 verdict: m.candidate.verdict.clone(),
                 strategy: Some(m.candidate.strategy.clone()),
@@ -223,6 +293,7 @@ impl TiltSlideDetector {
                 theta_h_rad: dth,
                 xdot_m_s: xd,
                 thetadot_rad_s: thd,
+                rate_window_s: window.unwrap_or(self.rates.default_s()),
                 by_rate: m.by_rate,
                 by_displacement: m.by_displacement,
             });
@@ -234,7 +305,11 @@ impl TiltSlideDetector {
     /// already given.
     pub fn end_of_probe(&mut self, t_s: f64) -> &TiltSlideVerdict {
         let (_, dx, dth) = self.last.unwrap_or((t_s, 0.0, 0.0));
-        let (xd, thd) = (self.x_win.slope(), self.th_win.slope());
+        let (xd, thd) = match self.rates.windows(None) {
+            Some([x, th]) => (x.slope(), th.slope()),
+            None => (None, None),
+        };
+        let rate_window_s = self.rates.default_s();
         self.verdict.get_or_insert_with(|| TiltSlideVerdict {
             verdict: "still".into(),
             strategy: None,
@@ -243,6 +318,7 @@ impl TiltSlideDetector {
             theta_h_rad: dth,
             xdot_m_s: xd,
             thetadot_rad_s: thd,
+            rate_window_s,
             by_rate: false,
             by_displacement: false,
         })

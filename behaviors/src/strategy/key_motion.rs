@@ -33,6 +33,17 @@
 //! move there at all (the edge is its axis), and a sliding one moves there as at the grasp, so
 //! a slide tested at floor level needs no allowance for a tilt (`trees/strategies/push.yaml`).
 //! A linear component whose rotation partner is unobserved is unobserved at floor level.
+//!
+//! # Rate windows (`window_s`)
+//! A probe estimates rates as least-squares slopes over a window of sim time
+//! ([`SlopeWindow`](crate::spo::SlopeWindow)); a longer window sees a smaller rate above the
+//! same noise (the slope's standard deviation falls as W^-3/2 at a fixed sample period) but
+//! answers later (at most one window after the onset). A rate pattern may name its own
+//! `window_s` (s, a number or `$param`); the probe then keeps one window per distinct length
+//! and compares each pattern with the rates over its own. Without it a pattern uses the probe's
+//! window. `trees/strategies/push.yaml` tests a slow slide over 0.2 s with a margin half the
+//! 0.1 s one, and the tilt patterns keep the probe's 0.1 s. A displacement pattern has no
+//! window.
 
 use serde::Deserialize;
 use serde::de::{self, Deserializer, Visitor};
@@ -189,6 +200,8 @@ struct RawPattern {
     epsilon: Option<Value>,
     #[serde(default)]
     at: Level,
+    #[serde(default)]
+    window_s: Option<Value>,
 }
 
 /// Where a pattern's linear components are taken (module doc, "Where the linear components are
@@ -216,6 +229,9 @@ pub struct Pattern {
     pub epsilon: Option<Value>,
     /// Where the linear components are taken (default: at the grasp).
     pub at: Level,
+    /// The least-squares window of the rates this pattern is compared with, s (module doc,
+    /// "Rate windows"); `None`: the probe's own window.
+    pub window_s: Option<Value>,
 }
 
 impl TryFrom<RawPattern> for Pattern {
@@ -233,10 +249,16 @@ impl TryFrom<RawPattern> for Pattern {
         {
             return Err(format!("epsilon {e} must be positive"));
         }
+        if let Some(Value::Number(w)) = r.window_s
+            && w <= 0.0
+        {
+            return Err(format!("window_s {w} must be positive"));
+        }
         Ok(Pattern {
             v: r.v,
             epsilon: r.epsilon,
             at: r.at,
+            window_s: r.window_s,
         })
     }
 }
@@ -251,6 +273,8 @@ pub struct ResolvedPattern {
     epsilon: f64,
     /// Grasp height above the floor, m, for an `at: floor` pattern.
     floor_lever_m: Option<f64>,
+    /// Rate window, s; `None`: the probe's own.
+    window_s: Option<f64>,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -289,15 +313,31 @@ impl Pattern {
                     .map_err(|m| format!("at: floor: {m} (the probe gives no grasp height)"))?,
             ),
         };
+        let window_s = match &self.window_s {
+            None => None,
+            Some(v) => {
+                let w = v.resolve(params).map_err(|m| format!("window_s: {m}"))?;
+                if w <= 0.0 {
+                    return Err(format!("window_s {w} must be positive"));
+                }
+                Some(w)
+            }
+        };
         Ok(ResolvedPattern {
             entries,
             epsilon,
             floor_lever_m,
+            window_s,
         })
     }
 }
 
 impl ResolvedPattern {
+    /// The rate window this pattern asks for, s; `None`: the probe's own window.
+    pub fn window_s(&self) -> Option<f64> {
+        self.window_s
+    }
+
     /// Whether the measured motion matches, in the sense of the module doc (eq. 9).
     pub fn matches(&self, m: &Measured) -> bool {
         let m = match self.floor_lever_m {
@@ -344,20 +384,92 @@ fn at_floor(m: &Measured, h_m: f64) -> Measured {
     f
 }
 
-/// A strategy's key motion: the rate pattern of eqs. (6)-(9) and Tables I-II, optionally a
+/// A strategy's key motion: the rate patterns of eqs. (6)-(9) and Tables I-II, optionally a
 /// displacement pattern (the paper's Sec. III-B 3 implementation compares hand displacements
 /// with thresholds), the probe that proves it and the verdict label that probe reports.
 #[derive(Clone, Debug, PartialEq, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(from = "RawKeyMotion")]
 pub struct KeyMotion {
     /// Name of the SPO that proves this key motion, e.g. `tilt_slide` or `leaving_floor`.
     pub probe: String,
     /// Verdict label the probe reports when this key motion matches, e.g. `slide`.
     pub verdict: String,
-    /// Pattern over the object velocity (m/s, rad/s), eqs. (6)-(9).
-    #[serde(default)]
-    pub rate: Option<Pattern>,
+    /// Patterns over the object velocity (m/s, rad/s), eqs. (6)-(9): the key motion matches by
+    /// rate when any of them does (YAML: one pattern, or a list of them, typically the same
+    /// motion over windows of different lengths; module doc, "Rate windows"). Empty: none.
+    pub rate: Vec<Pattern>,
     /// Pattern over the object displacement since the probe started (m, rad), Sec. III-B 3.
-    #[serde(default)]
     pub displacement: Option<Pattern>,
+}
+
+/// `rate:` in YAML: one pattern or a list of them.
+struct OneOrMany(Vec<Pattern>);
+
+struct OneOrManyVisitor;
+
+impl<'de> Visitor<'de> for OneOrManyVisitor {
+    type Value = OneOrMany;
+    fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        f.write_str("a rate pattern `{ v: [...], ... }` or a list of them")
+    }
+    fn visit_map<A: de::MapAccess<'de>>(self, map: A) -> Result<OneOrMany, A::Error> {
+        Pattern::deserialize(de::value::MapAccessDeserializer::new(map)).map(|p| OneOrMany(vec![p]))
+    }
+    fn visit_seq<A: de::SeqAccess<'de>>(self, mut seq: A) -> Result<OneOrMany, A::Error> {
+        let mut v = Vec::new();
+        while let Some(p) = seq.next_element::<Pattern>()? {
+            v.push(p);
+        }
+        if v.is_empty() {
+            return Err(de::Error::custom(
+                "an empty `rate` list proves nothing; leave `rate` out instead",
+            ));
+        }
+        Ok(OneOrMany(v))
+    }
+}
+
+impl<'de> Deserialize<'de> for OneOrMany {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<OneOrMany, D::Error> {
+        d.deserialize_any(OneOrManyVisitor)
+    }
+}
+
+/// A displacement pattern: a [`Pattern`] without `window_s` (refused where it is written).
+#[derive(Deserialize)]
+#[serde(try_from = "Pattern")]
+struct DisplacementPattern(Pattern);
+
+impl TryFrom<Pattern> for DisplacementPattern {
+    type Error = String;
+    fn try_from(p: Pattern) -> Result<DisplacementPattern, String> {
+        if p.window_s.is_some() {
+            return Err(
+                "`window_s` belongs to a rate pattern; a displacement pattern has no window".into(),
+            );
+        }
+        Ok(DisplacementPattern(p))
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct RawKeyMotion {
+    probe: String,
+    verdict: String,
+    #[serde(default)]
+    rate: Option<OneOrMany>,
+    #[serde(default)]
+    displacement: Option<DisplacementPattern>,
+}
+
+impl From<RawKeyMotion> for KeyMotion {
+    fn from(r: RawKeyMotion) -> KeyMotion {
+        KeyMotion {
+            probe: r.probe,
+            verdict: r.verdict,
+            rate: r.rate.map_or_else(Vec::new, |r| r.0),
+            displacement: r.displacement.map(|d| d.0),
+        }
+    }
 }

@@ -143,7 +143,7 @@ fn displacement_of_a_tilt_is_eq_18_and_the_pitch_is_beta() {
 
 #[test]
 fn rates_are_the_least_squares_slopes_of_the_displacement() {
-    let mut e = HandMotionEstimate::new(0.1).unwrap();
+    let mut e = HandMotionEstimate::new(0.1, &[]).unwrap();
     let h0 = hands0();
     let mut last = None;
     for i in 0..30 {
@@ -173,7 +173,7 @@ fn rates_are_the_least_squares_slopes_of_the_displacement() {
         .unwrap_err()
         .to_string();
     assert!(err.contains("not finite"), "{err}");
-    assert!(HandMotionEstimate::new(0.0).is_err());
+    assert!(HandMotionEstimate::new(0.0, &[]).is_err());
 }
 
 #[test]

@@ -137,3 +137,48 @@ fn an_at_floor_pattern_needs_the_probe_to_give_the_grasp_height() {
     assert!(e.to_string().contains("at: floor"), "{e}");
     assert!(e.to_string().contains("$grasp_height"), "{e}");
 }
+
+/// One strategy with the same slide pattern over the probe's window and over 0.3 s with a
+/// lower threshold.
+fn two_window_set() -> StrategySet {
+    let slide = "name: slide
+priority: 1
+key_motion:
+  probe: nudge
+  verdict: slid
+  rate:
+    - { v: [\">0.003\", \"*\", \"*\", \"*\", \"*\", \"*\"] }
+    - { v: [\">0.001\", \"*\", \"*\", \"*\", \"*\", \"*\"], window_s: \"$long\" }
+grasp: lowest
+motion: { cycles: 1, steps: [ { hold: { duration_s: 1.0 } } ] }
+";
+    StrategySet::new(vec![Strategy::from_yaml_str(slide, "slide").unwrap()]).unwrap()
+}
+
+#[test]
+fn each_rate_pattern_is_compared_over_its_own_window() {
+    let p = Params::from([("long".to_string(), 0.3)]);
+    let m = KeyMotionMatcher::new(&two_window_set(), "nudge", &p).unwrap();
+    assert_eq!(m.rate_windows_s(), [0.3]);
+    let none = [None; 6];
+    let x = |v: f64| [Some(v), None, None, None, None, None];
+    // 2 mm/s over the probe's window, 1.5 over the long one: only the long pattern matches.
+    let slow = |w: Option<f64>| if w == Some(0.3) { x(0.0015) } else { x(0.002) };
+    let hit = m
+        .verdict_windowed(slow, &none)
+        .expect("the long window sees it");
+    assert!(hit.by_rate);
+    assert_eq!(hit.rate_window_s, Some(0.3));
+    // A fast onset: the probe's own window answers (listed first).
+    let fast = |w: Option<f64>| if w == Some(0.3) { x(0.002) } else { x(0.004) };
+    assert_eq!(m.verdict_windowed(fast, &none).unwrap().rate_window_s, None);
+    // Under both thresholds: nothing.
+    let still = |w: Option<f64>| if w == Some(0.3) { x(0.0009) } else { x(0.0029) };
+    assert!(m.verdict_windowed(still, &none).is_none());
+    // The one-window form compares every pattern with the same rates.
+    assert!(m.verdict(&x(0.002), &none).is_some());
+    // The window's parameter must be bound, and is named in the error.
+    let e = KeyMotionMatcher::new(&two_window_set(), "nudge", &Params::new()).unwrap_err();
+    assert!(e.to_string().contains("rate[1]: window_s"), "{e}");
+    assert!(e.to_string().contains("$long"), "{e}");
+}

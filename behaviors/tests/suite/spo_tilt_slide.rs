@@ -71,6 +71,11 @@ fn pc_case_tilts() {
     assert_eq!(v.verdict, "tilt");
     assert_eq!(v.strategy.as_deref(), Some("pivot"));
     assert!(v.by_rate);
+    assert_eq!(
+        v.rate_window_s,
+        TiltSlideConfig::default().window_s,
+        "a fast tilt: 0.1 s"
+    );
     let latency = v.time_s - t_e;
     println!(
         "pc case: onset {t_e} s, verdict {:.3} s, latency {latency:.3} s, theta {:.4} rad",
@@ -126,20 +131,83 @@ fn an_object_that_does_not_move_is_still() {
 
 #[test]
 fn slow_creeping_tilt_is_caught_by_the_paper_thresholds() {
-    // 0.005 rad/s is below β̇_th = 0.01 rad/s, so the rate patterns never fire; the
-    // displacement pattern (Sec. III-B 3) does when θ_h passes θ_th, 35 s after the onset.
+    // 0.003 rad/s is below β̇_th = 0.01 rad/s and below the long window's 0.004 rad/s, so the
+    // rate patterns never fire; the displacement pattern (Sec. III-B 3) does when θ_h passes
+    // θ_th, 58 s after the onset.
     let (h, t_e) = (0.4, 1.0);
-    let v = run(h, 60.0, tilting(h, t_e, 0.005 * h));
+    let v = run(h, 70.0, tilting(h, t_e, 0.003 * h));
     assert_eq!(v.verdict, "tilt");
     assert!(v.by_displacement && !v.by_rate);
-    let t_cross = t_e + THETA_TH / 0.005;
-    // Noise of 7e-5 rad at 0.005 rad/s shifts the crossing by at most 0.014 s, plus one tick
-    // (the bound kept from the 2e-4 rad this test once used: 0.04 s).
+    let t_cross = t_e + THETA_TH / 0.003;
+    // Noise of 7e-5 rad at 0.003 rad/s shifts the crossing by at most 0.023 s, plus one tick.
     assert!(
         (v.time_s - t_cross).abs() <= 0.04 + DT + 1e-9,
         "{} vs {t_cross}",
         v.time_s
     );
+}
+
+/// The latest a slope test over `w` fires after a kink to a rate `s` above its threshold `q`:
+/// the slope is s (3u² − 2u³) with u the window's fraction past the kink (`spo::slope_window`),
+/// solved for u by bisection; plus one tick.
+fn slope_latency_bound_s(w: f64, q_over_s: f64) -> f64 {
+    let (mut lo, mut hi) = (0.0, 1.0);
+    for _ in 0..60 {
+        let u = 0.5 * (lo + hi);
+        if 3.0 * u * u - 2.0 * u * u * u > q_over_s {
+            hi = u;
+        } else {
+            lo = u;
+        }
+    }
+    hi * w + DT
+}
+
+#[test]
+fn a_tilt_under_the_short_threshold_is_seen_over_the_long_window() {
+    // An object whose tipping force is just under the push cap tips at a few mrad/s (issue 12,
+    // sweep seed 2: 0.005-0.006 rad/s for 0.4 s). 0.006 rad/s never reaches β̇_th = 0.01 over
+    // 0.1 s; over 0.2 s it passes 0.004 rad/s (spo::tilt_slide, "Two windows").
+    let c = TiltSlideConfig::default();
+    for (h, t_e) in [(0.78, 2.003), (0.92, 1.507)] {
+        let rate = 0.006;
+        let v = run(h, 10.0, tilting(h, t_e, rate * h));
+        assert_eq!(v.verdict, "tilt", "h {h}");
+        assert!(v.by_rate && !v.by_displacement);
+        assert_eq!(v.rate_window_s, c.long_window_s);
+        let latency = v.time_s - t_e;
+        // Noise: 7e-5 rad uniform is σ 4e-5; the slope over 0.2 s (20 samples) has σ 1.6e-4
+        // rad/s, 4 % of the threshold, which shifts u by under 0.02 (0.004 s).
+        let bound = slope_latency_bound_s(c.long_window_s, c.betadot_th_long_rad_s / rate);
+        println!("h {h}: latency {latency:.3} s, bound {bound:.3} s");
+        assert!(
+            latency > 0.0 && latency <= bound + 0.005,
+            "latency {latency}"
+        );
+        assert!(latency <= 0.2);
+    }
+}
+
+#[test]
+fn a_slow_slide_is_seen_over_the_long_window_and_a_fast_one_over_the_short() {
+    let c = TiltSlideConfig::default();
+    // 2 mm/s at floor level: under ẋ_mrg = 3 mm/s, over the long window's 1.5 mm/s.
+    let t_e = 1.004;
+    let v = run(0.9, 10.0, |t| (0.002 * (t - t_e).max(0.0), 0.0));
+    assert_eq!(v.verdict, "slide");
+    assert_eq!(v.rate_window_s, c.long_window_s);
+    let latency = v.time_s - t_e;
+    // Noise on x: 2e-5 uniform, σ 1.2e-5 m; with h θ_h's the floor-level slope over 0.2 s has σ
+    // 1.5e-4 m/s, 10 % of the threshold: u moves by under 0.05 (0.01 s).
+    let bound = slope_latency_bound_s(c.long_window_s, c.xdot_mrg_long_m_s / 0.002);
+    println!("slow slide: latency {latency:.3} s, bound {bound:.3} s");
+    assert!(
+        latency > 0.0 && latency <= bound + 0.01,
+        "latency {latency}"
+    );
+    // The drawer's 0.05 m/s: the short window answers, as before the long one existed.
+    let v = run(0.25, 5.0, |t| (V_PUSH * (t - 0.807).max(0.0), 0.0));
+    assert_eq!(v.rate_window_s, c.window_s);
 }
 
 #[test]

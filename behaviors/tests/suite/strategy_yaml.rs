@@ -30,14 +30,31 @@ fn shipped_strategies_load_in_paper_priority_order() {
     assert!(set.get("tumble").unwrap().key_motion.is_none());
     // Table I, push: (x_dot_th, *, 0, 0, 0, *), tested at floor level, where x_dot_th is the
     // margin xdot_mrg (spo::tilt_slide).
+    // Over the probe's window and over the long one with its own margin (spo::tilt_slide, "Two
+    // windows").
     let push = set.get("push").unwrap().key_motion.clone().unwrap();
-    let rate = push.rate.unwrap();
-    assert_eq!(rate.at, Level::Floor);
-    let v = rate.v;
-    assert_eq!(v[0], Entry::Greater(Value::Param("xdot_mrg".into())));
-    assert_eq!(v[1], Entry::DontCare);
-    assert_eq!(v[2], Entry::Equal(Value::Number(0.0)));
-    assert_eq!(v[5], Entry::DontCare);
+    assert_eq!(push.rate.len(), 2);
+    for (rate, mrg, window) in [
+        (&push.rate[0], "xdot_mrg", None),
+        (
+            &push.rate[1],
+            "xdot_mrg_long",
+            Some(Value::Param("long_window_s".into())),
+        ),
+    ] {
+        assert_eq!(rate.at, Level::Floor);
+        assert_eq!(rate.window_s, window);
+        let v = &rate.v;
+        assert_eq!(v[0], Entry::Greater(Value::Param(mrg.into())));
+        assert_eq!(v[1], Entry::DontCare);
+        assert_eq!(v[2], Entry::Equal(Value::Number(0.0)));
+        assert_eq!(v[5], Entry::DontCare);
+    }
+    let pivot = set.get("pivot").unwrap().key_motion.clone().unwrap();
+    assert_eq!(
+        pivot.rate[1].v[4],
+        Entry::Greater(Value::Param("betadot_th_long".into()))
+    );
     // Tumble is a single tip over the front bottom edge, past a tall thin object's balance angle
     // (0.15 rad; gravity finishes the 90°, see trees/strategies/tumble.yaml).
     let tumble = set.get("tumble").unwrap();
@@ -71,7 +88,10 @@ motion:
 fn every_entry_form_and_primitive_parses() {
     let s = Strategy::from_yaml_str(GOOD, "good.yaml").expect("parses");
     assert_eq!(s.grasp, GraspRule::Named("high".into()));
-    let v = s.key_motion.unwrap().rate.unwrap().v;
+    let rate = s.key_motion.unwrap().rate;
+    assert_eq!(rate.len(), 1, "one pattern, written as a map");
+    assert_eq!(rate[0].window_s, None);
+    let v = &rate[0].v;
     assert_eq!(v[0], Entry::Greater(Value::Number(0.01)));
     assert_eq!(v[3], Entry::Less(Value::Param("lim".into())));
     assert_eq!(v[4], Entry::Equal(Value::Param("b".into())));
@@ -133,8 +153,8 @@ fn non_positive_duration_and_zero_cycles_are_rejected() {
 fn equality_without_epsilon_is_rejected() {
     let e = error_of(", epsilon: 0.1", "");
     // A check across the fields of a mapping is located where serde_yaml reports it: at the
-    // enclosing `key_motion` mapping (line 5), not at the pattern itself (line 7).
-    assert_eq!(e.line_column.map(|l| l.0), Some(5), "{e}");
+    // pattern itself (line 7), since `rate` takes one pattern or a list.
+    assert_eq!(e.line_column.map(|l| l.0), Some(7), "{e}");
     assert!(e.message.contains("epsilon"), "{e}");
 }
 
@@ -233,4 +253,52 @@ fn a_stance_walk_may_be_left_out_within_a_distance_and_turn_and_only_a_stance_wa
     )
     .expect_err("must fail");
     assert!(e.message.contains("must not be negative"), "{e}");
+}
+
+#[test]
+fn a_rate_list_with_windows_parses_and_misplaced_windows_are_refused() {
+    let list = "rate:
+    - { v: [\">0.01\", \"*\", 0, \"<$lim\", \"$b\", \"*\"], epsilon: 0.1 }
+    - { v: [\">0.005\", \"*\", 0, \"*\", \"*\", \"*\"], epsilon: 0.1, window_s: 0.3 }
+    - { v: [\">0.004\", \"*\", \"*\", \"*\", \"*\", \"*\"], window_s: \"$w\" }";
+    let src = GOOD.replacen(
+        "rate: { v: [\">0.01\", \"*\", 0, \"<$lim\", \"$b\", \"*\"], epsilon: 0.1 }",
+        list,
+        1,
+    );
+    let s = Strategy::from_yaml_str(&src, "list.yaml").expect("parses");
+    let rate = s.key_motion.unwrap().rate;
+    let windows: Vec<_> = rate.iter().map(|p| p.window_s.clone()).collect();
+    assert_eq!(
+        windows,
+        [
+            None,
+            Some(Value::Number(0.3)),
+            Some(Value::Param("w".into()))
+        ]
+    );
+    // A window must be positive.
+    let e = Strategy::from_yaml_str(&src.replace("window_s: 0.3", "window_s: 0"), "w.yaml")
+        .expect_err("zero window");
+    assert!(e.message.contains("window_s 0 must be positive"), "{e}");
+    assert!(e.line_column.is_some(), "{e}");
+    // A displacement has no window.
+    let e = error_of(
+        "epsilon: 0.1 }",
+        "epsilon: 0.1 }\n  displacement: { v: [\">0.01\", \"*\", \"*\", \"*\", \"*\", \"*\"], window_s: 0.2 }",
+    );
+    assert!(
+        e.message.contains("displacement pattern has no window"),
+        "{e}"
+    );
+    // Located at the enclosing `key_motion` mapping (line 5), where serde_yaml reports a check
+    // across a mapping's fields.
+    assert_eq!(e.line_column.map(|l| l.0), Some(5), "{e}");
+    // An empty list proves nothing.
+    let e = error_of(
+        "rate: { v: [\">0.01\", \"*\", 0, \"<$lim\", \"$b\", \"*\"], epsilon: 0.1 }",
+        "rate: []",
+    );
+    assert!(e.message.contains("empty `rate` list"), "{e}");
+    assert!(e.line_column.is_some(), "{e}");
 }

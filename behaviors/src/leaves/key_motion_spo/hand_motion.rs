@@ -7,7 +7,7 @@ use nalgebra::Vector3;
 
 use crate::leaves::geometry::HandPair;
 use crate::spo::error::check_sample;
-use crate::spo::{SlopeWindow, SpoError};
+use crate::spo::{RateBank, SpoError};
 use crate::strategy::Measured;
 use crate::strategy::key_motion::COMPONENT_NAMES;
 
@@ -59,11 +59,17 @@ pub fn hands_displacement(start: &HandPair, now: &HandPair) -> [f64; 6] {
 pub struct ObjectMotion {
     /// Displacement since the probe start, `(x, y, z)` m and `(α, β, γ)` rad.
     pub displacement: [f64; 6],
-    /// Least-squares rates over the window, m/s and rad/s; `None` until the window is ready.
+    /// Least-squares rates over the probe's window, m/s and rad/s; `None` until the window is
+    /// ready.
     pub rate: [Option<f64>; 6],
 }
 
 impl ObjectMotion {
+    /// Rates `rate` (of any window) masked to the observed components, for eq. (9).
+    pub fn observed_rate(rate: &[Option<f64>; 6], observed: &Observed) -> Measured {
+        std::array::from_fn(|k| if observed[k] { rate[k] } else { None })
+    }
+
     /// The motion masked to the observed components, `(rate, displacement)` for eq. (9).
     pub fn measured(&self, observed: &Observed) -> (Measured, Measured) {
         let mut rate = [None; 6];
@@ -98,24 +104,43 @@ pub struct HandMotionEstimate {
     /// The grip's turn at the first sample, rad (world roll, pitch, yaw).
     grip0_rad: Option<Vector3<f64>>,
     last_t_s: Option<f64>,
-    windows: [SlopeWindow; 6],
+    /// Slopes of the six components over the probe's window and each window a pattern names.
+    rates: RateBank<6>,
 }
 
 impl HandMotionEstimate {
-    /// An estimate with rate windows of `window_s` seconds (positive and finite).
-    pub fn new(window_s: f64) -> Result<HandMotionEstimate, SpoError> {
-        if !(window_s.is_finite() && window_s > 0.0) {
-            return Err(SpoError::new(
-                DETECTOR,
-                format!("window_s {window_s} must be positive"),
-            ));
+    /// An estimate with rate windows of `window_s` seconds, and of each of `extra_windows_s`
+    /// (the lengths the probe's patterns name; all positive and finite).
+    pub fn new(window_s: f64, extra_windows_s: &[f64]) -> Result<HandMotionEstimate, SpoError> {
+        for w in std::iter::once(&window_s).chain(extra_windows_s) {
+            if !(w.is_finite() && *w > 0.0) {
+                return Err(SpoError::new(
+                    DETECTOR,
+                    format!("window_s {w} must be positive"),
+                ));
+            }
         }
         Ok(HandMotionEstimate {
             start: None,
             grip0_rad: None,
             last_t_s: None,
-            windows: std::array::from_fn(|_| SlopeWindow::new(window_s)),
+            rates: RateBank::new(window_s, extra_windows_s),
         })
+    }
+
+    /// The rates over the window of `window_s` (`None`: the probe's own) at the last sample,
+    /// m/s and rad/s; each `None` until that window is ready, all `None` for a length the
+    /// estimate was not built with.
+    pub fn rates(&self, window_s: Option<f64>) -> [Option<f64>; 6] {
+        match self.rates.windows(window_s) {
+            Some(ws) => std::array::from_fn(|k| ws[k].slope()),
+            None => [None; 6],
+        }
+    }
+
+    /// The probe's own window, s.
+    pub fn window_s(&self) -> f64 {
+        self.rates.default_s()
     }
 
     /// Feeds the hands' poses at `t_s` and the grip's turn `grip_rad` then (the mean hand
@@ -138,14 +163,10 @@ impl HandMotionEstimate {
         let named: Vec<(&str, f64)> = COMPONENT_NAMES.iter().copied().zip(d).collect();
         check_sample(DETECTOR, self.last_t_s, t_s, &named)?;
         self.last_t_s = Some(t_s);
-        let mut rate = [None; 6];
-        for k in 0..6 {
-            self.windows[k].push(t_s, d[k]);
-            rate[k] = self.windows[k].slope();
-        }
+        self.rates.push(t_s, &d);
         Ok(ObjectMotion {
             displacement: d,
-            rate,
+            rate: self.rates(None),
         })
     }
 }

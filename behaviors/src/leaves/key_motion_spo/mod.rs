@@ -310,6 +310,7 @@ impl KeyMotionSpo {
                 values.push((format!("rate_{name}_{unit}_s"), r));
             }
         }
+        values.push(("rate_window_s".into(), v.rate_window_s));
         values.push(("by_rate".into(), f64::from(u8::from(v.by_rate))));
         values.push((
             "by_displacement".into(),

@@ -18,8 +18,12 @@ pub struct KeyMotionVerdict {
     pub strategy: Option<String>,
     /// Sim time of the verdict, s.
     pub time_s: f64,
-    /// The measured motion at the verdict (every component, observed or not).
+    /// The measured motion at the verdict (every component, observed or not); its rates are
+    /// over [`KeyMotionVerdict::rate_window_s`].
     pub motion: ObjectMotion,
+    /// The window of the rates in `motion`, s: the deciding pattern's own when it matched by
+    /// rate, else the probe's.
+    pub rate_window_s: f64,
     /// Whether the rate pattern (eqs. 6-9) matched.
     pub by_rate: bool,
     /// Whether the displacement pattern (Sec. III-B 3) matched.
@@ -48,9 +52,10 @@ impl KeyMotionProbe {
     ) -> Result<KeyMotionProbe, SpoError> {
         let matcher = KeyMotionMatcher::new(set, probe, params)
             .map_err(|e| SpoError::new(DETECTOR, format!("probe `{probe}`: {e}")))?;
+        let estimate = HandMotionEstimate::new(window_s, &matcher.rate_windows_s())?;
         Ok(KeyMotionProbe {
             matcher,
-            estimate: HandMotionEstimate::new(window_s)?,
+            estimate,
             observed,
             last: None,
             verdict: None,
@@ -70,13 +75,23 @@ impl KeyMotionProbe {
         }
         let motion = self.estimate.update(t_s, hands, grip_rad)?;
         self.last = Some((t_s, motion));
-        let (rate, disp) = motion.measured(&self.observed);
-        if let Some(m) = self.matcher.verdict(&rate, &disp) {
+        let (_, disp) = motion.measured(&self.observed);
+        let (estimate, observed) = (&self.estimate, &self.observed);
+        let rate_at = |w| ObjectMotion::observed_rate(&estimate.rates(w), observed);
+        if let Some(m) = self.matcher.verdict_windowed(rate_at, &disp) {
+            // The rates kept are those the deciding pattern compared (its own window when it
+            // matched by rate), else the probe's own.
+            let window = m.rate_window_s;
+            let mut motion = motion;
+            if window.is_some() {
+                motion.rate = self.estimate.rates(window);
+            }
             self.verdict = Some(KeyMotionVerdict {
                 verdict: m.candidate.verdict.clone(),
                 strategy: Some(m.candidate.strategy.clone()),
                 time_s: t_s,
                 motion,
+                rate_window_s: window.unwrap_or(self.estimate.window_s()),
                 by_rate: m.by_rate,
                 by_displacement: m.by_displacement,
             });
@@ -93,11 +108,13 @@ impl KeyMotionProbe {
             },
             |l| l.1,
         );
+        let rate_window_s = self.estimate.window_s();
         self.verdict.get_or_insert_with(|| KeyMotionVerdict {
             verdict: "still".into(),
             strategy: None,
             time_s: t_s,
             motion,
+            rate_window_s,
             by_rate: false,
             by_displacement: false,
         })
