@@ -276,8 +276,7 @@ pub fn spo_latencies(verdicts: &[VerdictRecord], samples: &[ObjectSample]) -> Ve
 /// was slower there (a creep past the mark).
 fn slide_onset(record: &[ObjectSample], seen: usize) -> usize {
     let speed_m_s = |k: usize| {
-        let t = record[k].time_s - SLIDE_ONSET_WINDOW_S + 1e-9;
-        let j = record[..k].partition_point(|s| s.time_s < t);
+        let j = window_start(record, k, SLIDE_ONSET_WINDOW_S);
         let dt = record[k].time_s - record[j].time_s;
         let d = record[k].origin_m - record[j].origin_m;
         if dt > 0.0 { d.x.hypot(d.y) / dt } else { 0.0 }
@@ -295,8 +294,7 @@ fn slide_onset(record: &[ObjectSample], seen: usize) -> usize {
 /// it; without a rest, the first such sample of the record; `seen` when none reached it.
 fn tilt_onset(record: &[ObjectSample], seen: usize) -> usize {
     let rate_rad_s = |k: usize| {
-        let t = record[k].time_s - TILT_ONSET_WINDOW_S + 1e-9;
-        let j = record[..k].partition_point(|s| s.time_s < t);
+        let j = window_start(record, k, TILT_ONSET_WINDOW_S);
         let dt = record[k].time_s - record[j].time_s;
         let d = record[k].forward_pitch_rad() - record[j].forward_pitch_rad();
         if dt > 0.0 { d / dt } else { 0.0 }
@@ -321,4 +319,11 @@ fn tilt_onset(record: &[ObjectSample], seen: usize) -> usize {
     (start..=seen)
         .find(|&k| rate[k] >= TILT_ONSET_RATE_RAD_S)
         .unwrap_or(seen)
+}
+
+/// The first sample no older than `window_s` before `record[k]` (1e-9 s of slack: sample times
+/// are sums of the control period), for the onset rates above.
+fn window_start(record: &[ObjectSample], k: usize, window_s: f64) -> usize {
+    let t = record[k].time_s - window_s + 1e-9;
+    record[..k].partition_point(|s| s.time_s < t)
 }
