@@ -123,3 +123,13 @@ fn the_pc_case_drifting_sideways_stops_at_the_cycle_nearest_its_goal() {
     let notes = s["notes"].to_string();
     assert!(notes.contains("believed within"), "{notes}");
 }
+
+#[test]
+fn the_bookshelf_is_pivoted_to_a_goal_0_6_m_ahead_on_bent_knees() {
+    // The bookshelf is held at its 1.0 m grasp pair, where the IK stands the robot up on
+    // straight knees. Before the walking knee bound (`IkConfig::walking_lower_bounds`), the
+    // 20th stance walk straightened the stance knee to its stop as the swing foot rose, the
+    // waist lurched 58 mm back and the right grasp slipped off at 126.5 s, 0.03 m from the
+    // goal (measured).
+    pivoted_to_goal("bookshelf");
+}

@@ -28,6 +28,11 @@ pub struct IkConfig {
     /// `GaitParams::plan_ahead_s` = 1.0, measured with `examples/walk --upright-waist 1`). An
     /// experiment, off by default with it.
     pub walking_waist_weight: Option<f64>,
+    /// Joints whose lower position bound is raised while a walk holds the waist height
+    /// ([`crate::control::whole_body_ik::WholeBodyIk::hold_waist_height`]): `(joint name,
+    /// lower bound rad)`. The bound only stops a joint from moving further below it: one that
+    /// is already below when the walk starts stays where it is rather than jumping back.
+    pub walking_lower_bounds: Vec<(String, f64)>,
     /// Joints the IK never moves (grippers, head).
     pub locked_joints: Vec<String>,
     /// Damping of level 1, in the units of its rows (m, rad).
@@ -69,6 +74,17 @@ impl IkConfig {
             // where the hands do not need it.
             posture_weight: 0.01,
             walking_waist_weight: None,
+            // The knees keep 0.3 rad of flexion while walking. Outside walks the IK sets the
+            // waist's height from the hands' (it has no height row there), so for a high grasp
+            // (1.0 m on the bookshelf and the cupboard) the knees end up straight, at their
+            // -0.035 rad stop, after the re-grasp and the first pivot cycles. A straight knee
+            // cannot extend a leg further: measured on the bookshelf pivoted to a goal 0.6 m
+            // ahead, the 20th stance walk began with the stance knee at about 0.28 rad; as the
+            // swing foot rose it straightened to the stop in 0.1 s, the waist went 58 mm back
+            // and 33 mm up, the hands were yanked and the right grasp slipped (over 150 N).
+            // At 0.2 or 0.3 rad the whole catalog is carried to its goals, and missions whose
+            // knees stay bent (lift, push, the low pivots) are unchanged bit for bit.
+            walking_lower_bounds: vec![("LLEG_JOINT3".into(), 0.3), ("RLEG_JOINT3".into(), 0.3)],
             locked_joints: ["LARM_JOINT6", "RARM_JOINT6", "HEAD_JOINT0", "HEAD_JOINT1"]
                 .map(String::from)
                 .to_vec(),

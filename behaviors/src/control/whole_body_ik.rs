@@ -20,7 +20,8 @@
 //!   `P1 = I - J1^T (J1 J1^T + l1^2 I)^-1 J1`;
 //! * position limits: a joint whose step would cross a limit is clamped exactly onto it, its
 //!   column is removed from both levels and the step is solved again with the rest (repeated
-//!   until no free joint crosses a limit);
+//!   until no free joint crosses a limit); while walking, the knees' lower limits are raised
+//!   to keep them bent ([`IkConfig::walking_lower_bounds`]);
 //! * velocity limits: the whole step is scaled by one factor so that every `|dq_i| <=
 //!   v_max,i dt`. Uniform scaling keeps the step's direction (so the feet stay on their
 //!   constraint) and stays inside the position box, which contains `dq = 0`.
@@ -140,6 +141,10 @@ pub struct WholeBodyIk {
     fixed: Vec<bool>,
     /// Waist height task: target height of the waist above the feet's mean sole height, m.
     waist_height_m: Option<f64>,
+    /// Lower position bounds while walking ([`IkConfig::walking_lower_bounds`] over `lower`).
+    walk_lower: Vec<f64>,
+    /// Whether a walk holds the waist height (and `walk_lower` applies).
+    walking: bool,
 }
 
 impl WholeBodyIk {
@@ -177,6 +182,20 @@ impl WholeBodyIk {
         }
         let nv = 6 + n;
         let (lower, upper) = model.position_limits();
+        let mut walk_lower = lower.clone();
+        for (name, bound) in &config.walking_lower_bounds {
+            let i = model.joint_index(name)?;
+            if !(bound.is_finite() && *bound <= upper[i]) {
+                return Err(IkError::BadInput {
+                    what: format!(
+                        "config.walking_lower_bounds: {name} = {bound} rad, must be finite and \
+                         at most the joint's upper limit {}",
+                        upper[i]
+                    ),
+                });
+            }
+            walk_lower[i] = walk_lower[i].max(*bound);
+        }
         let velocity = model.joints().iter().map(|j| j.velocity).collect();
         let model_root = model.root();
         Ok(WholeBodyIk {
@@ -207,13 +226,17 @@ impl WholeBodyIk {
             dx: DVector::zeros(nv),
             fixed: vec![false; n],
             waist_height_m: None,
+            walk_lower,
+            walking: false,
         })
     }
 
     /// With `hold`, holds the waist at its present height above the lower sole (level 2,
     /// posture weight per metre), else stops; used while walking, so that the height cannot
-    /// drift in the null space of the other tasks.
+    /// drift in the null space of the other tasks. While it holds, the joints of
+    /// [`IkConfig::walking_lower_bounds`] (the knees) stay above their walking bounds.
     pub fn hold_waist_height(&mut self, hold: bool) {
+        self.walking = hold;
         let z = |id| self.state.frame_position(id).unwrap_or_default().z;
         let height = z(self.model_root) - z(self.feet[0]).min(z(self.feet[1]));
         self.waist_height_m = hold.then_some(height).filter(|h| h.is_finite());
@@ -484,7 +507,12 @@ impl WholeBodyIk {
                 if self.fixed[i] {
                     continue;
                 }
-                let (lo, hi) = (self.lower[i] - self.q[i], self.upper[i] - self.q[i]);
+                let lower = if self.walking {
+                    self.walk_lower[i]
+                } else {
+                    self.lower[i]
+                };
+                let (lo, hi) = (lower - self.q[i], self.upper[i] - self.q[i]);
                 let d = self.dx[6 + i];
                 if d < lo.min(0.0) || d > hi.max(0.0) {
                     self.dx[6 + i] = d.clamp(lo.min(0.0), hi.max(0.0));

@@ -370,3 +370,64 @@ fn the_waist_stays_upright_and_facing_the_feet_where_the_hands_do_not_need_it() 
     println!("without the posture rows: waist rpy {on_side:?} on the side, {back:?} back");
     assert!(max(on_side) > 0.2 && max(back) > 0.2, "no drift to show");
 }
+
+#[test]
+fn walking_keeps_the_knees_bent_where_the_hands_would_straighten_them() {
+    // The hands rise to 1.3 m, 0.3 m ahead (forearms forward), 3 s at the 1 ms period, with
+    // the waist height held as a walk holds it. The waist's height row is weak (the posture
+    // weight), so without walking bounds the hands get there by standing up: the knees
+    // straighten to 0.05 rad, near their -0.035 rad stop. With the default bounds they stop
+    // at 0.3 rad of flexion and the hands get there as closely by leaning the chest further
+    // (measured: 0.244 against 0.224 rad). Outside a walk the same motion straightens them as
+    // before.
+    let (m, _, feet) = standing();
+    let t = IkTargets {
+        hands: hands_at(0.3, HALF_WIDTH_M, 1.3),
+        feet,
+        com_xy_m: Vector2::from(COM_XY),
+    };
+    let knees = [
+        m.joint_index("LLEG_JOINT3").unwrap(),
+        m.joint_index("RLEG_JOINT3").unwrap(),
+    ];
+    let run = |config: IkConfig, walking: bool| {
+        let mut ik = standing_with(config);
+        ik.hold_waist_height(walking);
+        let mut least = f64::INFINITY;
+        let mut report = None;
+        for _ in 0..3000 {
+            report = Some(ik.step(&t, 0.001).unwrap());
+            let q = ik.theta_all().1;
+            least = least.min(q[knees[0]]).min(q[knees[1]]);
+        }
+        (least, report.unwrap())
+    };
+    let (free, free_report) = run(
+        IkConfig {
+            walking_lower_bounds: Vec::new(),
+            ..IkConfig::hrp2()
+        },
+        true,
+    );
+    println!("without walking bounds: knees down to {free} rad, {free_report:?}");
+    assert!(
+        free < 0.15,
+        "the hands did not need straight knees: {free} rad"
+    );
+    let (bounded, report) = run(IkConfig::hrp2(), true);
+    println!("with them: knees down to {bounded} rad, {report:?}");
+    assert!(bounded >= 0.3 - 1e-12, "knee at {bounded} rad");
+    assert!(
+        report.hands.iter().flatten().all(|h| h.0 < 2e-3),
+        "{report:?}"
+    );
+    assert!(
+        report.chest_tilt_rad > free_report.chest_tilt_rad,
+        "{report:?}"
+    );
+    let (standing_still, _) = run(IkConfig::hrp2(), false);
+    assert!(
+        standing_still < 0.15,
+        "not walking: knees at {standing_still} rad"
+    );
+}
