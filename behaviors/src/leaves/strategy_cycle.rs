@@ -127,7 +127,7 @@ pub(crate) fn stance_walk_due(
     let feet = c
         .stance()
         .ok_or("the controller has not started".to_string())?;
-    let goal = stance_goal(m, m.object.pose(), walking)?;
+    let goal = stance_goal(m, m.object.pose(), walking, 0.0)?;
     let steps = plan_footsteps(
         &feet,
         goal.translation.x,
@@ -162,12 +162,15 @@ pub(crate) fn stance_walk_due(
 /// between the two middle frames; without it each walk ended that much short of the stance
 /// and the eleventh cycle was out of the arms' reach.
 ///
+/// `lead_m` moves the stance that far towards the object along its heading ([`Walk::lead_m`]).
+///
 /// [`Controller::stance`]: crate::control::controller::Controller::stance
 /// [`Controller::estimated_feet`]: crate::control::controller::Controller::estimated_feet
 fn stance_goal(
     m: &MissionContext,
     object: &Isometry3<f64>,
     walking: &CycleWalking,
+    lead_m: f64,
 ) -> Result<Isometry3<f64>, CycleRefused> {
     let c = &m.controller;
     let planned = c
@@ -179,7 +182,8 @@ fn stance_goal(
         nalgebra::Translation3::from(object.translation.vector),
         crate::strategy::trajectory::heading_rotation(object),
     );
-    Ok(plan_from_estimate * flat * walking.stance_in_object)
+    let lead = nalgebra::Translation3::new(lead_m, 0.0, 0.0);
+    Ok(plan_from_estimate * flat * lead * walking.stance_in_object)
 }
 
 /// Plans one part of a cycle of `motion` from the object's believed pose, starting at `t0`, and
@@ -433,7 +437,7 @@ fn walk_footsteps(
         let moved = plan.sample(end).pose * plan.sample(start).pose.inverse();
         moved * mid
     } else {
-        stance_goal(m, &plan.sample(start).pose, walking)?
+        stance_goal(m, &plan.sample(start).pose, walking, w.lead_m)?
     };
     let gait = c.config().gait;
     plan_footsteps(

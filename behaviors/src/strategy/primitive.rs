@@ -284,6 +284,8 @@ struct RawWalk {
     skip_within_m: Option<Finite>,
     #[serde(default)]
     skip_within_rad: Option<Finite>,
+    #[serde(default)]
+    lead_m: Option<Finite>,
 }
 
 /// A walking step: the robot walks (issue 13). With `by_m` or `to: goal` it carries the object
@@ -306,6 +308,12 @@ pub struct Walk {
     /// `to: stance` only: the turn, rad, within which the walk may be left out (see
     /// [`Self::skip_within_m`]).
     pub skip_within_rad: f64,
+    /// `to: stance` only: the walk ends this far beyond the stance towards the object, m,
+    /// along the object's heading (0: at the stance). Whether a walk may be left out is still
+    /// judged from the stance itself, so a lead equal to [`Self::skip_within_m`] lands the
+    /// feet at the near end of the band they may lag in, and the cycles that follow use the
+    /// whole band before the next walk.
+    pub lead_m: f64,
 }
 
 impl Walk {
@@ -320,16 +328,19 @@ impl TryFrom<RawWalk> for Walk {
     fn try_from(r: RawWalk) -> Result<Walk, String> {
         let skip_m = r.skip_within_m.map_or(0.0, Finite::get);
         let skip_rad = r.skip_within_rad.map_or(0.0, Finite::get);
-        if skip_m < 0.0 || skip_rad < 0.0 {
+        let lead_m = r.lead_m.map_or(0.0, Finite::get);
+        if skip_m < 0.0 || skip_rad < 0.0 || lead_m < 0.0 {
             return Err(format!(
-                "`skip_within_m` and `skip_within_rad` must not be negative, got {skip_m} and {skip_rad}"
+                "`skip_within_m`, `skip_within_rad` and `lead_m` must not be negative, got \
+                 {skip_m}, {skip_rad} and {lead_m}"
             ));
         }
-        if (r.skip_within_m.is_some() || r.skip_within_rad.is_some())
+        if (r.skip_within_m.is_some() || r.skip_within_rad.is_some() || r.lead_m.is_some())
             && r.to != Some(WalkTarget::Stance)
         {
             return Err(
-                "`skip_within_m` and `skip_within_rad` apply to a walk `to: stance` only".into(),
+                "`skip_within_m`, `skip_within_rad` and `lead_m` apply to a walk `to: stance` only"
+                    .into(),
             );
         }
         match (r.by_m, r.to) {
@@ -339,6 +350,7 @@ impl TryFrom<RawWalk> for Walk {
                 duration_s: r.duration_s,
                 skip_within_m: 0.0,
                 skip_within_rad: 0.0,
+                lead_m: 0.0,
             }),
             (None, Some(t)) => Ok(Walk {
                 by_m: [0.0, 0.0],
@@ -346,6 +358,7 @@ impl TryFrom<RawWalk> for Walk {
                 duration_s: r.duration_s,
                 skip_within_m: skip_m,
                 skip_within_rad: skip_rad,
+                lead_m,
             }),
             _ => Err(
                 "a walk step needs exactly one of `by_m: [x, y]` and `to: goal | stance`".into(),

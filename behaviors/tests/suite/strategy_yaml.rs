@@ -256,6 +256,41 @@ fn a_stance_walk_may_be_left_out_within_a_distance_and_turn_and_only_a_stance_wa
 }
 
 #[test]
+fn a_stance_walk_may_lead_the_stance_and_only_a_stance_walk() {
+    let walk = |w: &str| GOOD.replacen("    - hold: { duration_s: 0.5 }\n", w, 1);
+    let s = Strategy::from_yaml_str(
+        &walk("    - walk: { to: stance, duration_s: 6.0, skip_within_m: 0.045, lead_m: 0.045 }\n"),
+        "lead.yaml",
+    )
+    .expect("parses");
+    assert!(matches!(s.motion.steps[3], Step::Walk(w) if w.lead_m == 0.045));
+    let s = Strategy::from_yaml_str(
+        &walk("    - walk: { to: stance, duration_s: 6.0 }\n"),
+        "w.yaml",
+    )
+    .expect("parses");
+    assert!(matches!(s.motion.steps[3], Step::Walk(w) if w.lead_m == 0.0));
+    let e = Strategy::from_yaml_str(
+        &walk("    - walk: { by_m: [0.1, 0], duration_s: 6.0, lead_m: 0.03 }\n"),
+        "bad.yaml",
+    )
+    .expect_err("must fail");
+    assert!(
+        e.message
+            .contains("`lead_m` apply to a walk `to: stance` only"),
+        "{e}"
+    );
+    assert_eq!(e.line_column.map(|l| l.0), Some(14), "{e}");
+    let e = Strategy::from_yaml_str(
+        &walk("    - walk: { to: stance, duration_s: 6.0, lead_m: -0.01 }\n"),
+        "bad.yaml",
+    )
+    .expect_err("must fail");
+    assert!(e.message.contains("must not be negative"), "{e}");
+    assert_eq!(e.line_column.map(|l| l.0), Some(14), "{e}");
+}
+
+#[test]
 fn a_rate_list_with_windows_parses_and_misplaced_windows_are_refused() {
     let list = "rate:
     - { v: [\">0.01\", \"*\", 0, \"<$lim\", \"$b\", \"*\"], epsilon: 0.1 }
