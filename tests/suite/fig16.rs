@@ -187,20 +187,19 @@ fn a_weight_added_mid_carry_raises_the_target_force() {
 
 #[test]
 fn eight_kg_added_to_the_cupboard_mid_pivot_raises_the_target_force_and_the_pivot_completes() {
-    // trees/carry.yaml walks to the 20.2 kg cupboard and pivots it in 1.82 s cycles from 30.31 s
-    // (cycle k from 30.31 + 1.82 (k - 1) s, six cycles before the seventh is out of reach); 8 kg
-    // appear at 32.1 s, as the first cycle sets it down, on its centre line 0.9 m up: next to
-    // its own CoM (0.908 m), so the CoM stays put and statics scale every hand force by the
-    // total mass, 28.2 / 20.2 = 1.40. The same run without the weight is the control: the
-    // pivot's own phases and slips move its target force from cycle to cycle, so the ratio is
-    // taken over the same three cycles (4-6) of both runs, which start 3.7 s (more than three
-    // estimator time constants) after the weight. Measured 1.43 (per cycle, cycles 3-6:
-    // unloaded 29.7-31.9 N, loaded 44.0-44.6 N); with the 2.7 s cycle used before, 1.32.
-    // Asserted within 0.1 of the statics.
+    // trees/carry.yaml walks to the 20.2 kg cupboard and pivots it in 2.7 s cycles from 30.33 s
+    // (cycle k from 30.33 + 2.72 (k - 1) s); 8 kg appear at 35.5 s, as the second cycle sets it down, on its
+    // centre line 0.9 m up: next to its own CoM (0.908 m), so the CoM stays put and statics
+    // scale every hand force by the total mass, 28.2 / 20.2 = 1.40. The same run without the
+    // weight is the control: the pivot's own phases and slips move its target force from
+    // cycle to cycle (26.8-38.2 N over cycles 2-6, measured), so the ratio is taken over the
+    // same three cycles (4-6) of both runs, which starts 3 s (three estimator time constants)
+    // after the weight. Measured 1.32 (per cycle 1.16-1.55, the two runs' pivots diverge);
+    // asserted within 0.1 of the statics.
     let object = disturbed(
         "cupboard",
         "mass8",
-        "    - add_mass: { at_s: 32.1, mass_kg: 8.0, point_m: [0.0, 0.0, 0.9] }\n",
+        "    - add_mass: { at_s: 35.5, mass_kg: 8.0, point_m: [0.0, 0.0, 0.9] }\n",
     );
     let tree = root().join("trees/carry.yaml");
     let (_, plain, _) = run_recording(&tree, &root().join("objects/cupboard.yaml"), 120.0);
@@ -211,19 +210,19 @@ fn eight_kg_added_to_the_cupboard_mid_pivot_raises_the_target_force_and_the_pivo
         "the pivot completes with 8 kg added"
     );
     assert!(d[0] >= 0.10, "pivoted {:.3} m", d[0]);
-    let before = mean_between(&loaded, 30.4, 32.1);
-    let ratio = mean_between(&loaded, 35.76, 41.22) / mean_between(&plain, 35.76, 41.22);
+    let before = mean_between(&loaded, 33.1, 35.5);
+    let ratio = mean_between(&loaded, 38.5, 46.6) / mean_between(&plain, 38.5, 46.6);
     let per_cycle = |s: &[(f64, f64)]| -> String {
         (2..=6)
             .map(|k| {
-                let t0 = 30.31 + 1.82 * (k - 1) as f64;
-                format!("{:.1}", mean_between(s, t0, t0 + 1.82))
+                let t0 = 30.33 + 2.72 * (k - 1) as f64;
+                format!("{:.1}", mean_between(s, t0, t0 + 2.72))
             })
             .collect::<Vec<_>>()
             .join(", ")
     };
     println!(
-        "target force (both hands): {before:.1} N in cycle 1, then {ratio:.2} times the unloaded run's over cycles 4-6; pivoted {:.3} m; per cycle 2-6, unloaded: {} N, loaded: {} N",
+        "target force (both hands): {before:.1} N in cycle 2, then {ratio:.2} times the unloaded run's over cycles 4-6; pivoted {:.3} m; per cycle 2-6, unloaded: {} N, loaded: {} N",
         d[0],
         per_cycle(&plain),
         per_cycle(&loaded)
