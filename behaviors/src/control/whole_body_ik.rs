@@ -48,6 +48,8 @@ use nalgebra::{
 pub use crate::control::ik_settings::{IkConfig, IkError, IkReport};
 use crate::model::{FrameId, KinematicState, RobotModel};
 
+mod walking_posture;
+
 /// Rows of level 1: two feet (6 each) and the CoM (x, y).
 const L1_ROWS: usize = 14;
 /// Rows of level 2: hands (6 each), chest tilt (2), waist and chest yaw (1 each), waist tilt
@@ -182,20 +184,7 @@ impl WholeBodyIk {
         }
         let nv = 6 + n;
         let (lower, upper) = model.position_limits();
-        let mut walk_lower = lower.clone();
-        for (name, bound) in &config.walking_lower_bounds {
-            let i = model.joint_index(name)?;
-            if !(bound.is_finite() && *bound <= upper[i]) {
-                return Err(IkError::BadInput {
-                    what: format!(
-                        "config.walking_lower_bounds: {name} = {bound} rad, must be finite and \
-                         at most the joint's upper limit {}",
-                        upper[i]
-                    ),
-                });
-            }
-            walk_lower[i] = walk_lower[i].max(*bound);
-        }
+        let walk_lower = walking_posture::walking_lower(&model, &config, &lower, &upper)?;
         let velocity = model.joints().iter().map(|j| j.velocity).collect();
         let model_root = model.root();
         Ok(WholeBodyIk {
@@ -229,28 +218,6 @@ impl WholeBodyIk {
             walk_lower,
             walking: false,
         })
-    }
-
-    /// With `hold`, holds the waist at its present height above the lower sole (level 2,
-    /// posture weight per metre), else stops; used while walking, so that the height cannot
-    /// drift in the null space of the other tasks. While it holds, the joints of
-    /// [`IkConfig::walking_lower_bounds`] (the knees) stay above their walking bounds.
-    pub fn hold_waist_height(&mut self, hold: bool) {
-        self.walking = hold;
-        let z = |id| self.state.frame_position(id).unwrap_or_default().z;
-        let height = z(self.model_root) - z(self.feet[0]).min(z(self.feet[1]));
-        self.waist_height_m = hold.then_some(height).filter(|h| h.is_finite());
-        let rows = L2_ROWS + usize::from(self.waist_height_m.is_some());
-        if self.e2.len() != rows {
-            let nv = self.dx.len();
-            self.j2 = DMatrix::zeros(rows, nv);
-            self.e2 = DVector::zeros(rows);
-            self.a2 = DMatrix::zeros(rows, nv);
-            self.y1 = DMatrix::zeros(L1_ROWS, rows);
-            self.m21 = DMatrix::zeros(rows, L1_ROWS);
-            self.g2 = DMatrix::zeros(rows, rows);
-            self.b = DMatrix::zeros(rows, nv);
-        }
     }
 
     /// Sets the current solution (e.g. from the base estimator and the encoders).
@@ -507,12 +474,7 @@ impl WholeBodyIk {
                 if self.fixed[i] {
                     continue;
                 }
-                let lower = if self.walking {
-                    self.walk_lower[i]
-                } else {
-                    self.lower[i]
-                };
-                let (lo, hi) = (lower - self.q[i], self.upper[i] - self.q[i]);
+                let (lo, hi) = (self.joint_lower(i) - self.q[i], self.upper[i] - self.q[i]);
                 let d = self.dx[6 + i];
                 if d < lo.min(0.0) || d > hi.max(0.0) {
                     self.dx[6 + i] = d.clamp(lo.min(0.0), hi.max(0.0));
