@@ -58,6 +58,27 @@ fn the_cupboard_is_pivoted_to_a_goal_0_6_m_ahead_stepping_between_cycles() {
     );
 }
 
+/// A copy of the shipped strategies in a fresh temporary folder named after `tag`, with `from`
+/// replaced by `to` in `pivot.yaml` (which must contain it).
+fn strategies_with(tag: &str, from: &str, to: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("{tag}_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let shipped = common::root().join("trees/strategies");
+    for e in std::fs::read_dir(&shipped).expect("strategies") {
+        let p = e.expect("entry").path();
+        let mut text = std::fs::read_to_string(&p).expect("strategy file");
+        if p.file_name().is_some_and(|n| n == "pivot.yaml") {
+            assert!(
+                text.contains(from),
+                "test set-up: pivot.yaml has no `{from}`"
+            );
+            text = text.replace(from, to);
+        }
+        std::fs::write(dir.join(p.file_name().expect("name")), text).expect("copy");
+    }
+    dir
+}
+
 #[test]
 fn a_cycle_out_of_reach_walks_to_its_stance_instead_of_ending_the_strategy() {
     // The shipped strategies with the pivot's walk left out within 1 m and 1 rad: the robot
@@ -68,22 +89,11 @@ fn a_cycle_out_of_reach_walks_to_its_stance_instead_of_ending_the_strategy() {
     // separates in the walk's first second and the mission fails without a fall. So the
     // fallback is a last resort; pivot.yaml walks while the stance is 0.045 m away, long before
     // the limit (the lesson: step before the arms reach their limits).
-    let dir = std::env::temp_dir().join(format!("haul_skip_walk_{}", std::process::id()));
-    std::fs::create_dir_all(&dir).expect("temp dir");
-    let shipped = common::root().join("trees/strategies");
-    for e in std::fs::read_dir(&shipped).expect("strategies") {
-        let p = e.expect("entry").path();
-        let mut text = std::fs::read_to_string(&p).expect("strategy file");
-        if p.file_name().is_some_and(|n| n == "pivot.yaml") {
-            let from = "skip_within_m: 0.045, skip_within_rad: 0.05";
-            assert!(
-                text.contains(from),
-                "test set-up: pivot.yaml has no `{from}`"
-            );
-            text = text.replace(from, "skip_within_m: 1.0, skip_within_rad: 1.0");
-        }
-        std::fs::write(dir.join(p.file_name().expect("name")), text).expect("copy");
-    }
+    let dir = strategies_with(
+        "haul_skip_walk",
+        "skip_within_m: 0.045, skip_within_rad: 0.05",
+        "skip_within_m: 1.0, skip_within_rad: 1.0",
+    );
     let object = "objects/cupboard.yaml";
     let goal_x = common::start_x_m(object) + 0.3;
     let out = common::bt_run(&[
@@ -132,4 +142,37 @@ fn the_bookshelf_is_pivoted_to_a_goal_0_6_m_ahead_on_bent_knees() {
     // waist lurched 58 mm back and the right grasp slipped off at 126.5 s, 0.03 m from the
     // goal (measured).
     pivoted_to_goal("bookshelf");
+}
+
+#[test]
+fn a_stance_walk_that_leads_the_stance_walks_less_often() {
+    // `lead_m` (not used by the shipped pivot.yaml): each stance walk ends 0.045 m beyond the
+    // stance, so the feet start at the near end of the 0.045 m band they may lag in and use
+    // twice the travel before the next walk. The cupboard to a goal 0.3 m ahead: 5 stance walks
+    // (16 footsteps) without it, 3 (12) with it (measured); fewer than 5 is asserted.
+    let dir = strategies_with(
+        "haul_lead_walk",
+        "skip_within_m: 0.045, skip_within_rad: 0.05 }",
+        "skip_within_m: 0.045, skip_within_rad: 0.05, lead_m: 0.045 }",
+    );
+    let object = "objects/cupboard.yaml";
+    let goal_x = common::start_x_m(object) + 0.3;
+    let out = common::bt_run(&[
+        "trees/carry.yaml",
+        "--object",
+        object,
+        "--goal",
+        &format!("{goal_x:.3},0"),
+        "--strategies",
+        dir.to_str().expect("utf-8 path"),
+        "--json",
+    ]);
+    let _ = std::fs::remove_dir_all(&dir);
+    let s = common::summary(&out);
+    assert_eq!(s["status"], "success", "{s}");
+    assert_eq!(s["fell"], false, "{s}");
+    let err = s["goal_error_m"].as_f64().expect("goal_error_m");
+    assert!(err <= GOAL_TOLERANCE_M, "{err} m from the goal: {s}");
+    let walks = notes_with(&s, "walked to its stance");
+    assert!((1..5).contains(&walks), "{walks} stance walks: {s}");
 }
