@@ -58,9 +58,10 @@ fn the_cupboard_is_pivoted_to_a_goal_0_6_m_ahead_stepping_between_cycles() {
     );
 }
 
-/// A copy of the shipped strategies in a fresh temporary folder named after `tag`, with `from`
-/// replaced by `to` in `pivot.yaml` (which must contain it).
-fn strategies_with(tag: &str, from: &str, to: &str) -> std::path::PathBuf {
+/// The cupboard carried to a goal 0.3 m beyond its start (the summary), with the shipped
+/// strategies copied to a fresh temporary folder named after `tag` and `from` replaced by `to`
+/// in `pivot.yaml` (which must contain it).
+fn cupboard_0_3_m_with(tag: &str, from: &str, to: &str) -> Value {
     let dir = std::env::temp_dir().join(format!("{tag}_{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
     let shipped = common::root().join("trees/strategies");
@@ -76,24 +77,6 @@ fn strategies_with(tag: &str, from: &str, to: &str) -> std::path::PathBuf {
         }
         std::fs::write(dir.join(p.file_name().expect("name")), text).expect("copy");
     }
-    dir
-}
-
-#[test]
-fn a_cycle_out_of_reach_walks_to_its_stance_instead_of_ending_the_strategy() {
-    // The shipped strategies with the pivot's walk left out within 1 m and 1 rad: the robot
-    // then walks only when a cycle is out of the arms' reach from where its feet stand
-    // (execute_strategy's fallback), where it used to end the strategy out of reach short of
-    // the goal. Measured: the cupboard pivots nine cycles (0.25 m) from the stance, the tenth
-    // is out of reach and the robot walks, but from the arms' reach limit the left hand
-    // separates in the walk's first second and the mission fails without a fall. So the
-    // fallback is a last resort; pivot.yaml walks while the stance is 0.045 m away, long before
-    // the limit (the lesson: step before the arms reach their limits).
-    let dir = strategies_with(
-        "haul_skip_walk",
-        "skip_within_m: 0.045, skip_within_rad: 0.05",
-        "skip_within_m: 1.0, skip_within_rad: 1.0",
-    );
     let object = "objects/cupboard.yaml";
     let goal_x = common::start_x_m(object) + 0.3;
     let out = common::bt_run(&[
@@ -107,7 +90,24 @@ fn a_cycle_out_of_reach_walks_to_its_stance_instead_of_ending_the_strategy() {
         "--json",
     ]);
     let _ = std::fs::remove_dir_all(&dir);
-    let s = common::summary(&out);
+    common::summary(&out)
+}
+
+#[test]
+fn a_cycle_out_of_reach_walks_to_its_stance_instead_of_ending_the_strategy() {
+    // The shipped strategies with the pivot's walk left out within 1 m and 1 rad: the robot
+    // then walks only when a cycle is out of the arms' reach from where its feet stand
+    // (execute_strategy's fallback), where it used to end the strategy out of reach short of
+    // the goal. Measured: the cupboard pivots nine cycles (0.25 m) from the stance, the tenth
+    // is out of reach and the robot walks, but from the arms' reach limit the left hand
+    // separates in the walk's first second and the mission fails without a fall. So the
+    // fallback is a last resort; pivot.yaml walks while the stance is 0.045 m away, long before
+    // the limit (the lesson: step before the arms reach their limits).
+    let s = cupboard_0_3_m_with(
+        "haul_skip_walk",
+        "skip_within_m: 0.045, skip_within_rad: 0.05",
+        "skip_within_m: 1.0, skip_within_rad: 1.0",
+    );
     assert_eq!(s["fell"], false, "{s}");
     let walked_for_reach = notes_with(&s, "out of the arms' reach from where the feet stand");
     assert_eq!(walked_for_reach, 1, "{s}");
@@ -150,25 +150,11 @@ fn a_stance_walk_that_leads_the_stance_walks_less_often() {
     // stance, so the feet start at the near end of the 0.045 m band they may lag in and use
     // twice the travel before the next walk. The cupboard to a goal 0.3 m ahead: 5 stance walks
     // (16 footsteps) without it, 3 (12) with it (measured); fewer than 5 is asserted.
-    let dir = strategies_with(
+    let s = cupboard_0_3_m_with(
         "haul_lead_walk",
         "skip_within_m: 0.045, skip_within_rad: 0.05 }",
         "skip_within_m: 0.045, skip_within_rad: 0.05, lead_m: 0.045 }",
     );
-    let object = "objects/cupboard.yaml";
-    let goal_x = common::start_x_m(object) + 0.3;
-    let out = common::bt_run(&[
-        "trees/carry.yaml",
-        "--object",
-        object,
-        "--goal",
-        &format!("{goal_x:.3},0"),
-        "--strategies",
-        dir.to_str().expect("utf-8 path"),
-        "--json",
-    ]);
-    let _ = std::fs::remove_dir_all(&dir);
-    let s = common::summary(&out);
     assert_eq!(s["status"], "success", "{s}");
     assert_eq!(s["fell"], false, "{s}");
     let err = s["goal_error_m"].as_f64().expect("goal_error_m");
