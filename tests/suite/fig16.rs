@@ -39,13 +39,16 @@ fn disturbed(object: &str, tag: &str, disturbances: &str) -> PathBuf {
 #[test]
 fn a_scripted_push_is_detected_as_a_motion_error_and_the_tree_retries() {
     // The paper carton (1.0 m beyond the probing stance, so the mission walks there first) is
-    // pushed from 23.0 s on (its probes end by then) in 4 s cycles; a person holds it back with
-    // 85 N for 1 s from t = 28.0 s, 1 s into the second cycle, against the push's ~25 N
+    // pushed from 21.45 s on (its probes end by then) in 4 s cycles; a person holds it back with
+    // 85 N for 1 s from t = 26.5 s, 1 s into the second cycle, against the push's ~25 N
     // (friction 0.2 x 122.6 N).
+    let (hold_from_s, hold_s) = (26.5, 1.0);
     let object = disturbed(
         "paper_carton",
         "push",
-        "    - push: { start_s: 28.0, duration_s: 1.0, force_n: [-85.0, 0.0, 0.0], point_m: [0.215, 0.0, 0.5] }\n",
+        &format!(
+            "    - push: {{ start_s: {hold_from_s}, duration_s: {hold_s}, force_n: [-85.0, 0.0, 0.0], point_m: [0.215, 0.0, 0.5] }}\n"
+        ),
     );
     let trace = object.with_extension("jsonl");
     let _ = std::fs::remove_file(&trace);
@@ -75,10 +78,10 @@ fn a_scripted_push_is_detected_as_a_motion_error_and_the_tree_retries() {
         .find(|l| l["event"] == "write" && l["value"] == "motion_error")
         .and_then(|l| l["t"].as_f64())
         .expect("a motion error");
-    // Detected while the person pushes (28.0-29.0 s), reported after the hands have held still
-    // for execute_strategy's settle time (0.5 s) so the belief is taken at rest.
+    // Detected while the person pushes, reported after the hands have held still for
+    // execute_strategy's settle time (0.5 s) so the belief is taken at rest.
     assert!(
-        error_t > 28.0 && error_t <= 29.0 + 0.5 + 0.01,
+        error_t > hold_from_s && error_t <= hold_from_s + hold_s + 0.5 + 0.01,
         "motion error reported at {error_t} s"
     );
     // The retry: the re-grasp branch reaches again after the error.
@@ -187,19 +190,24 @@ fn a_weight_added_mid_carry_raises_the_target_force() {
 
 #[test]
 fn eight_kg_added_to_the_cupboard_mid_pivot_raises_the_target_force_and_the_pivot_completes() {
-    // trees/carry.yaml walks to the 20.2 kg cupboard and pivots it in 2.7 s cycles from 30.33 s
-    // (cycle k from 30.33 + 2.72 (k - 1) s); 8 kg appear at 35.5 s, as the second cycle sets it down, on its
-    // centre line 0.9 m up: next to its own CoM (0.908 m), so the CoM stays put and statics
-    // scale every hand force by the total mass, 28.2 / 20.2 = 1.40. The same run without the
-    // weight is the control: the pivot's own phases and slips move its target force from
-    // cycle to cycle (26.8-38.2 N over cycles 2-6, measured), so the ratio is taken over the
-    // same three cycles (4-6) of both runs, which starts 3 s (three estimator time constants)
-    // after the weight. Measured 1.32 (per cycle 1.16-1.55, the two runs' pivots diverge);
-    // asserted within 0.1 of the statics.
+    // trees/carry.yaml walks to the 20.2 kg cupboard and pivots it in 2.72 s cycles from
+    // `start` (cycle k from start + 2.72 (k - 1) s); 8 kg appear 5.17 s in, as the second cycle
+    // sets it down, on its centre line 0.9 m up: next to its own CoM (0.908 m), so the CoM stays
+    // put and statics scale every hand force by the total mass, 28.2 / 20.2 = 1.40. The same run
+    // without the weight is the control: the pivot's own phases and slips move its target force
+    // from cycle to cycle (26.8-38.2 N over cycles 2-6, measured), so the ratio is taken over
+    // the same three cycles (4-6) of both runs, which starts 3 s (three estimator time
+    // constants) after the weight. Measured 1.32 (per cycle 1.16-1.55, the two runs' pivots
+    // diverge); asserted within 0.1 of the statics.
+    let start = 27.19;
+    let cycle = |k: usize| start + 2.72 * (k - 1) as f64;
+    let weight_at = start + 5.17;
     let object = disturbed(
         "cupboard",
         "mass8",
-        "    - add_mass: { at_s: 35.5, mass_kg: 8.0, point_m: [0.0, 0.0, 0.9] }\n",
+        &format!(
+            "    - add_mass: {{ at_s: {weight_at}, mass_kg: 8.0, point_m: [0.0, 0.0, 0.9] }}\n"
+        ),
     );
     let tree = root().join("trees/carry.yaml");
     let (_, plain, _) = run_recording(&tree, &root().join("objects/cupboard.yaml"), 120.0);
@@ -210,12 +218,13 @@ fn eight_kg_added_to_the_cupboard_mid_pivot_raises_the_target_force_and_the_pivo
         "the pivot completes with 8 kg added"
     );
     assert!(d[0] >= 0.10, "pivoted {:.3} m", d[0]);
-    let before = mean_between(&loaded, 33.1, 35.5);
-    let ratio = mean_between(&loaded, 38.5, 46.6) / mean_between(&plain, 38.5, 46.6);
+    let before = mean_between(&loaded, cycle(2) + 0.05, weight_at);
+    let ratio =
+        mean_between(&loaded, cycle(4), cycle(7)) / mean_between(&plain, cycle(4), cycle(7));
     let per_cycle = |s: &[(f64, f64)]| -> String {
         (2..=6)
             .map(|k| {
-                let t0 = 30.33 + 2.72 * (k - 1) as f64;
+                let t0 = cycle(k);
                 format!("{:.1}", mean_between(s, t0, t0 + 2.72))
             })
             .collect::<Vec<_>>()

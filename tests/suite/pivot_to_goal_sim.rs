@@ -99,19 +99,22 @@ fn a_cycle_out_of_reach_walks_to_its_stance_instead_of_ending_the_strategy() {
     // then walks only when a cycle is out of the arms' reach from where its feet stand
     // (execute_strategy's fallback), where it used to end the strategy out of reach short of
     // the goal. Measured: the cupboard pivots nine cycles (0.25 m) from the stance, the tenth
-    // is out of reach and the robot walks, but from the arms' reach limit the left hand
-    // separates in the walk's first second and the mission fails without a fall. So the
-    // fallback is a last resort; pivot.yaml walks while the stance is 0.045 m away, long before
-    // the limit (the lesson: step before the arms reach their limits).
+    // is out of reach, the robot walks to its stance from the arms' reach limit and pivots on
+    // to the goal (0.025 m off). Until the IK capped the hip and chest yaw speeds
+    // (`IkConfig::speed_limits`), the left hand separated in that walk's first second, or the
+    // robot fell; pivot.yaml still walks while the stance is 0.045 m away, long before the
+    // limit (the lesson: step before the arms reach their limits).
     let s = cupboard_0_3_m_with(
         "haul_skip_walk",
         "skip_within_m: 0.045, skip_within_rad: 0.05",
         "skip_within_m: 1.0, skip_within_rad: 1.0",
     );
     assert_eq!(s["fell"], false, "{s}");
+    assert_eq!(s["status"], "success", "{s}");
     let walked_for_reach = notes_with(&s, "out of the arms' reach from where the feet stand");
     assert_eq!(walked_for_reach, 1, "{s}");
-    assert_eq!(notes_with(&s, "walked to its stance"), 0, "{s}");
+    // The one walk is the fallback's: its arrival is the only "walked to its stance" note.
+    assert_eq!(notes_with(&s, "walked to its stance"), 1, "{s}");
     assert_eq!(notes_with(&s, "short of the goal"), 0, "{s}");
     let dx = s["object_displacement_m"][0]
         .as_f64()

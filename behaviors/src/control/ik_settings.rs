@@ -33,6 +33,10 @@ pub struct IkConfig {
     /// lower bound rad)`. The bound only stops a joint from moving further below it: one that
     /// is already below when the walk starts stays where it is rather than jumping back.
     pub walking_lower_bounds: Vec<(String, f64)>,
+    /// Joints whose speed the IK keeps below the model's rated velocity: `(joint name, speed
+    /// rad/s)`. A step that would move one faster is scaled down as a whole, as for the rated
+    /// velocities, so the hands' and feet's motions keep their direction.
+    pub speed_limits: Vec<(String, f64)>,
     /// Joints the IK never moves (grippers, head).
     pub locked_joints: Vec<String>,
     /// Damping of level 1, in the units of its rows (m, rad).
@@ -85,6 +89,19 @@ impl IkConfig {
             // At 0.2 or 0.3 rad the whole catalog is carried to its goals, and missions whose
             // knees stay bent (lift, push, the low pivots) are unchanged bit for bit.
             walking_lower_bounds: vec![("LLEG_JOINT3".into(), 0.3), ("RLEG_JOINT3".into(), 0.3)],
+            // The joints that turn the whole upper body about the vertical (both hip yaws turn
+            // the waist over the feet, the chest yaw turns the shoulders over the waist) move at
+            // most 1 rad/s (rated: 3.54 and 4.4 rad/s). Where a hand target sits at an arm's limit
+            // (a pivot's far corner at the reach limit), the arm joint that hits its stop hands
+            // the hand's error to these joints, and the full-step solve turned them at their
+            // rated speed: measured on the cupboard's pivot, the shoulder roll (RARM_JOINT1) at
+            // its 0.17 rad stop, the hip yaws went 0 to -0.4 rad in 0.12 s (3.5 rad/s) with the
+            // chest yaw counter-turning, and the left wrist read 94 N before its grasp slipped
+            // (over 150 N). The lift, push and walking missions never turn them faster than
+            // 0.9 rad/s (walk.yaml's 90 degree turn: 0.88 rad/s), so they are unchanged.
+            speed_limits: ["LLEG_JOINT0", "RLEG_JOINT0", "CHEST_JOINT0"]
+                .map(|j| (j.to_string(), 1.0))
+                .to_vec(),
             locked_joints: ["LARM_JOINT6", "RARM_JOINT6", "HEAD_JOINT0", "HEAD_JOINT1"]
                 .map(String::from)
                 .to_vec(),

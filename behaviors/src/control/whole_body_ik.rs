@@ -23,7 +23,7 @@
 //!   until no free joint crosses a limit); while walking, the knees' lower limits are raised
 //!   to keep them bent ([`IkConfig::walking_lower_bounds`]);
 //! * velocity limits: the whole step is scaled by one factor so that every `|dq_i| <=
-//!   v_max,i dt`. Uniform scaling keeps the step's direction (so the feet stay on their
+//!   v_max,i dt` (`v_max,i`: the rated velocity, or [`IkConfig::speed_limits`]). Uniform scaling keeps the step's direction (so the feet stay on their
 //!   constraint) and stays inside the position box, which contains `dq = 0`.
 //!
 //! Why damped least squares rather than a QP (clarabel): the only inequalities are box bounds on
@@ -123,6 +123,7 @@ pub struct WholeBodyIk {
     locked: Vec<bool>,
     lower: Vec<f64>,
     upper: Vec<f64>,
+    /// Speed bound per joint, rad/s: rated, or lower from [`IkConfig::speed_limits`].
     velocity: Vec<f64>,
     base: Isometry3<f64>,
     q: DVector<f64>,
@@ -185,7 +186,16 @@ impl WholeBodyIk {
         let nv = 6 + n;
         let (lower, upper) = model.position_limits();
         let walk_lower = walking_posture::walking_lower(&model, &config, &lower, &upper)?;
-        let velocity = model.joints().iter().map(|j| j.velocity).collect();
+        let mut velocity: Vec<f64> = model.joints().iter().map(|j| j.velocity).collect();
+        for (name, cap) in &config.speed_limits {
+            if !(cap.is_finite() && *cap > 0.0) {
+                return Err(IkError::BadInput {
+                    what: format!("config.speed_limits: {name} = {cap} rad/s, must be positive"),
+                });
+            }
+            let i = model.joint_index(name)?;
+            velocity[i] = velocity[i].min(*cap);
+        }
         let model_root = model.root();
         Ok(WholeBodyIk {
             state: KinematicState::new(model),

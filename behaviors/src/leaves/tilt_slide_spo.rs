@@ -86,12 +86,15 @@ impl TiltSlideSpo {
             doc: "Sec. III-B: pushes forward quasi-statically with impedance on; verdict slide, tilt or still.",
             kind: LeafKind::Action,
             ports: vec![
+                // 8 N/s, not 4: a tip that starts as the push crosses the tipping force turns
+                // with the force's excess, which grows at this rate, so a slow tip is seen
+                // sooner (README, "Decisions on any box": the slowest tilt verdicts).
                 PortSpec::input(
                     "rate_n_s",
                     PortType::Float,
                     "forward push ramp per hand, N/s (quasi-static)",
                 )
-                .with_default(Value::Float(4.0)),
+                .with_default(Value::Float(8.0)),
                 PortSpec::input(
                     "hold_s",
                     PortType::Float,

@@ -372,6 +372,59 @@ fn the_waist_stays_upright_and_facing_the_feet_where_the_hands_do_not_need_it() 
 }
 
 #[test]
+fn the_hip_and_chest_yaws_turn_no_faster_than_their_speed_limits() {
+    // Both hands jump 0.12 m to the side, 0.45 m ahead: beyond what the arms reach from a
+    // waist facing the feet, so the step hands part of the error to the yaw joints (the
+    // posture rows off, so that only the hands ask). At their rated speeds (3.54 and 4.4
+    // rad/s) the full-step solve turns them faster than 1 rad/s; with the default
+    // `speed_limits` none of them turns faster than 1 rad/s in any 1 ms step, and the hands
+    // still get there.
+    let (m, _, feet) = standing();
+    let mut hands = hands_at(0.45, HALF_WIDTH_M, 0.9);
+    for t in hands.iter_mut().flatten() {
+        t.pose.translation.y += 0.12;
+    }
+    let t = IkTargets {
+        hands,
+        feet,
+        com_xy_m: Vector2::from(COM_XY),
+    };
+    let yaws = ["LLEG_JOINT0", "RLEG_JOINT0", "CHEST_JOINT0"].map(|j| m.joint_index(j).unwrap());
+    let run = |config: IkConfig| {
+        let mut ik = standing_with(IkConfig {
+            posture_weight: 0.0,
+            ..config
+        });
+        let mut fastest: f64 = 0.0;
+        let mut report = None;
+        for _ in 0..3000 {
+            let before = ik.theta_all().1.to_vec();
+            report = Some(ik.step(&t, 0.001).unwrap());
+            let q = ik.theta_all().1;
+            for &j in &yaws {
+                fastest = fastest.max((q[j] - before[j]).abs() / 0.001);
+            }
+        }
+        (fastest, report.unwrap())
+    };
+    let (rated, _) = run(IkConfig {
+        speed_limits: Vec::new(),
+        ..IkConfig::hrp2()
+    });
+    let (capped, report) = run(IkConfig::hrp2());
+    println!("fastest yaw: {rated:.2} rad/s at the rated speeds, {capped:.3} rad/s capped");
+    assert!(
+        rated > 1.5,
+        "the step did not need fast yaws: {rated} rad/s"
+    );
+    assert!(capped <= 1.0 + 1e-9, "a yaw turned at {capped} rad/s");
+    assert!(
+        report.hands.iter().flatten().all(|h| h.0 < 1e-3),
+        "{report:?}"
+    );
+}
+
+#[test]
 fn walking_keeps_the_knees_bent_where_the_hands_would_straighten_them() {
     // The hands rise to 1.3 m, 0.3 m ahead (forearms forward), 3 s at the 1 ms period, with
     // the waist height held as a walk holds it. The waist's height row is weak (the posture
@@ -430,4 +483,28 @@ fn walking_keeps_the_knees_bent_where_the_hands_would_straighten_them() {
         standing_still < 0.15,
         "not walking: knees at {standing_still} rad"
     );
+}
+
+#[test]
+fn a_speed_limit_must_be_positive_and_name_a_joint() {
+    let with = |limits: Vec<(String, f64)>| {
+        WholeBodyIk::new(
+            hrp2(),
+            IkConfig {
+                speed_limits: limits,
+                ..IkConfig::hrp2()
+            },
+        )
+    };
+    for bad in [0.0, -1.0, f64::NAN] {
+        match with(vec![("CHEST_JOINT0".into(), bad)]) {
+            Err(IkError::BadInput { what }) => assert!(
+                what.contains("speed_limits: CHEST_JOINT0") && what.contains("must be positive"),
+                "{what}"
+            ),
+            other => panic!("{bad}: {:?}", other.map(|_| ())),
+        }
+    }
+    assert!(with(vec![("CHEST_JOINT9".into(), 1.0)]).is_err());
+    assert!(with(vec![("CHEST_JOINT0".into(), 0.5)]).is_ok());
 }
