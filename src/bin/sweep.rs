@@ -22,6 +22,8 @@ Examples:
   sweep --count 500 --seed 1 --noise --out /tmp/sweep-noise
   sweep --grid 8x6 --out /tmp/grid                         # mass x friction at one shape
   sweep --count 1000 --seed 1 --shard 3/10 --out /tmp/s3   # the 3rd of 10 slices (Slurm, GNU parallel)
+  sweep --count 100 --seed 7 --execute --goal-ahead 0.6 --max-time 300 --out /tmp/goal
+                                                           # carried 0.6 m on, walking
 
 Each object is a box drawn over mass 1-40 kg (log-uniform), floor friction 0.02-0.9 (a fifth
 on casters, friction <= 0.07), depth 0.25-0.65 m, width 0.25-0.42 m, height 0.7-1.9 m, centre
@@ -69,6 +71,11 @@ struct Args {
     /// Simulation-time cap per object, s.
     #[arg(long, default_value_t = 120.0)]
     max_time: f64,
+    /// With --execute: carry each object to a goal M metres straight ahead of its start (as
+    /// `bt-run --goal`), walking as the strategies say; the CSV's goal_error_m and steps say
+    /// how it went. Give --max-time room for it (a pivot takes about 200 s per metre).
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    goal_ahead: Option<f64>,
     /// Replace an existing sweep.csv and maps in DIR.
     #[arg(long)]
     force: bool,
@@ -109,6 +116,16 @@ fn main() -> ExitCode {
             "--max-time must be a positive number of seconds, got {}",
             args.max_time
         ));
+    }
+    if let Some(m) = args.goal_ahead {
+        if !args.execute {
+            return bad("--goal-ahead needs --execute (a goal is for the carry, not the decision)");
+        }
+        if !(m.is_finite() && m > 0.0) {
+            return bad(format!(
+                "--goal-ahead must be a positive distance in metres, got {m}"
+            ));
+        }
     }
     let mut objects = match &args.grid {
         Some(g) => match parse_pair(g, 'x', "--grid") {
@@ -172,6 +189,7 @@ fn main() -> ExitCode {
         noise: args.noise,
         seed: args.seed,
         max_time_s: args.max_time,
+        goal_ahead_m: args.goal_ahead,
         limits: Limits {
             f_z_th_n: mission.force_cap_n,
             push_cap_n: mission.push_cap_n,

@@ -150,10 +150,15 @@ impl DrawnObject {
         format!("obj_{:05}", self.index)
     }
 
+    /// The x of the object's frame origin in the world, m (its footprint's centre; y is 0).
+    pub fn origin_x_m(&self) -> f64 {
+        NEAR_FACE_X_M + self.depth_m / 2.0
+    }
+
     /// The object file (the catalog's format: a `kinematic:` part the robot may know, a
     /// `physical:` part only the simulator reads).
     pub fn to_yaml(&self, expected: &str) -> String {
-        let x = NEAR_FACE_X_M + self.depth_m / 2.0;
+        let x = self.origin_x_m();
         let gx = -self.depth_m / 2.0 + GRASP_BEHIND_FACE_M;
         let w2 = self.width_m / 2.0;
         let [cx, cy, cz] = self.com_offset_m;

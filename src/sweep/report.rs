@@ -9,7 +9,7 @@ use crate::sweep::run::Row;
 pub const CSV_HEADER: &str = "index,mass_kg,friction,casters,depth_m,width_m,height_m,\
 com_x_m,com_y_m,com_z_m,grasp_height_m,expected,decided,agree,in_margin_band,status,fell,\
 lf_verdict,lf_latency_s,ts_verdict,ts_latency_s,tip,lift_ratio,tilt_slide_ratio,\
-push_cap_ratio,dx_m,dy_m,max_lift_m,sim_time_s,wall_time_s";
+push_cap_ratio,dx_m,dy_m,max_lift_m,goal_error_m,steps,sim_time_s,wall_time_s";
 
 fn opt<T: std::fmt::Display>(v: &Option<T>) -> String {
     v.as_ref().map_or(String::new(), |x| x.to_string())
@@ -26,7 +26,7 @@ pub fn csv_line(r: &Row) -> String {
     let mut s = String::new();
     let _ = write!(
         s,
-        "{},{:.4},{:.4},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{},{},{},{},{},{},{},{},{},{},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.2},{:.2}",
+        "{},{:.4},{:.4},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{},{},{},{},{},{},{},{},{},{},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{},{},{:.2},{:.2}",
         o.index,
         o.mass_kg,
         o.friction,
@@ -55,6 +55,8 @@ pub fn csv_line(r: &Row) -> String {
         r.displacement_m[0],
         r.displacement_m[1],
         r.max_lift_m,
+        r.goal_error_m.map_or(String::new(), |g| format!("{g:.4}")),
+        r.steps,
         r.sim_time_s,
         r.wall_time_s,
     );
@@ -103,6 +105,23 @@ pub fn summary(rows: &[Row]) -> Vec<String> {
             pct(0.95),
             lat[lat.len() - 1],
             lat.len()
+        ));
+    }
+    let carried: Vec<&Row> = rows.iter().filter(|r| r.goal_error_m.is_some()).collect();
+    if !carried.is_empty() {
+        // The issue's bounds (issue 13): lift and push within 0.05 m, pivot within 0.10 m.
+        let within = |r: &&&Row| {
+            let tol = if r.decided.as_deref() == Some("pivot") {
+                0.10
+            } else {
+                0.05
+            };
+            r.status == "success" && r.goal_error_m.is_some_and(|e| e <= tol)
+        };
+        let decided = carried.iter().filter(|r| r.decided.is_some()).count();
+        lines.push(format!(
+            "goals: {}/{decided} decided objects carried to their goal (lift, push within 0.05 m, pivot within 0.10 m)",
+            carried.iter().filter(within).count()
         ));
     }
     for r in outside.iter().filter(|r| !r.agree()) {

@@ -29,6 +29,9 @@ pub struct RunSpec {
     pub seed: u64,
     /// Simulation-time cap per object, s.
     pub max_time_s: f64,
+    /// With the carry: a goal this far straight ahead of each object's start, m (the tree's
+    /// blackboard key `goal`, as `bt-run --goal`); `None` works at arm's reach.
+    pub goal_ahead_m: Option<f64>,
     /// The robot limits of the statics.
     pub limits: Limits,
 }
@@ -56,6 +59,11 @@ pub struct Row {
     pub displacement_m: [f64; 3],
     /// Highest lowest-corner height over the run, m.
     pub max_lift_m: f64,
+    /// Horizontal distance of the object's origin from its goal at the end, m (ground truth);
+    /// `None` without a goal.
+    pub goal_error_m: Option<f64>,
+    /// Footsteps taken.
+    pub steps: usize,
     /// Simulated time, s.
     pub sim_time_s: f64,
     /// Wall time of the run, s.
@@ -108,6 +116,8 @@ pub fn run_object(spec: &RunSpec, object: &DrawnObject) -> Row {
         tip: None,
         displacement_m: [0.0; 3],
         max_lift_m: 0.0,
+        goal_error_m: None,
+        steps: 0,
         sim_time_s: 0.0,
         wall_time_s: 0.0,
     };
@@ -133,6 +143,11 @@ fn run_into(
     let mut tree = Loader::new(&registry)
         .load_file(&spec.tree)
         .map_err(|e| e.to_string())?;
+    if let Some(ahead) = spec.goal_ahead_m {
+        let goal = format!("{},0", object.origin_x_m() + ahead);
+        tree.set_initial("goal", haul_engine::Value::Str(goal.as_str().into()))
+            .map_err(|e| format!("--goal-ahead: {e}"))?;
+    }
     let obj_path = absolute(&path);
     let seed = spec.seed ^ (object.index as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15);
     let mut world = hook.make_world(Some(&obj_path.to_string_lossy()), seed)?;
@@ -182,6 +197,12 @@ fn run_into(
         .get("object_max_lift_m")
         .and_then(Value::as_f64)
         .unwrap_or(0.0);
+    row.goal_error_m = out.extra.get("goal_error_m").and_then(Value::as_f64);
+    row.steps = out
+        .extra
+        .get("steps")
+        .and_then(Value::as_u64)
+        .map_or(0, |n| n as usize);
     Ok(())
 }
 

@@ -190,18 +190,18 @@ fn a_weight_added_mid_carry_raises_the_target_force() {
 
 #[test]
 fn eight_kg_added_to_the_cupboard_mid_pivot_raises_the_target_force_and_the_pivot_completes() {
-    // trees/carry.yaml walks to the 20.2 kg cupboard and pivots it in 2.72 s cycles from
-    // `start` (cycle k from start + 2.72 (k - 1) s); 8 kg appear 5.17 s in, as the second cycle
-    // sets it down, on its centre line 0.9 m up: next to its own CoM (0.908 m), so the CoM stays
-    // put and statics scale every hand force by the total mass, 28.2 / 20.2 = 1.40. The same run
-    // without the weight is the control: the pivot's own phases and slips move its target force
-    // from cycle to cycle (26.8-38.2 N over cycles 2-6, measured), so the ratio is taken over
-    // the same three cycles (4-6) of both runs, which starts 3 s (three estimator time
-    // constants) after the weight. Measured 1.32 (per cycle 1.16-1.55, the two runs' pivots
-    // diverge); asserted within 0.1 of the statics.
-    let start = 27.19;
-    let cycle = |k: usize| start + 2.72 * (k - 1) as f64;
-    let weight_at = start + 5.17;
+    // trees/carry.yaml walks to the 20.2 kg cupboard and pivots it in 1.82 s cycles from
+    // `start` (cycle k from start + 1.82 (k - 1) s, seven cycles at arm's reach); 8 kg appear
+    // 1.79 s in, as the first cycle sets it down, on its centre line 0.9 m up: next to its own
+    // CoM (0.908 m), so the CoM stays put and statics scale every hand force by the total
+    // mass, 28.2 / 20.2 = 1.40. The same run without the weight is the control: the pivot's
+    // own phases and slips move its target force from cycle to cycle, so the ratio is taken
+    // over the same three cycles (4-6) of both runs, which start 3.7 s (more than three
+    // estimator time constants) after the weight. Asserted within 0.1 of the statics (measured
+    // in the README).
+    let (start, period) = (27.17, 1.82);
+    let cycle = |k: usize| start + period * (k - 1) as f64;
+    let weight_at = start + 1.79;
     let object = disturbed(
         "cupboard",
         "mass8",
@@ -218,20 +218,20 @@ fn eight_kg_added_to_the_cupboard_mid_pivot_raises_the_target_force_and_the_pivo
         "the pivot completes with 8 kg added"
     );
     assert!(d[0] >= 0.10, "pivoted {:.3} m", d[0]);
-    let before = mean_between(&loaded, cycle(2) + 0.05, weight_at);
+    let before = mean_between(&loaded, start + 0.09, weight_at);
     let ratio =
         mean_between(&loaded, cycle(4), cycle(7)) / mean_between(&plain, cycle(4), cycle(7));
     let per_cycle = |s: &[(f64, f64)]| -> String {
         (2..=6)
             .map(|k| {
                 let t0 = cycle(k);
-                format!("{:.1}", mean_between(s, t0, t0 + 2.72))
+                format!("{:.1}", mean_between(s, t0, t0 + period))
             })
             .collect::<Vec<_>>()
             .join(", ")
     };
     println!(
-        "target force (both hands): {before:.1} N in cycle 2, then {ratio:.2} times the unloaded run's over cycles 4-6; pivoted {:.3} m; per cycle 2-6, unloaded: {} N, loaded: {} N",
+        "target force (both hands): {before:.1} N in cycle 1, then {ratio:.2} times the unloaded run's over cycles 4-6; pivoted {:.3} m; per cycle 2-6, unloaded: {} N, loaded: {} N",
         d[0],
         per_cycle(&plain),
         per_cycle(&loaded)

@@ -117,6 +117,11 @@ fn bad_flags_exit_2_with_a_message() {
         (vec!["--shard", "x"], "--shard"),
         (vec!["--grid", "0x3"], "--grid"),
         (vec!["--max-time", "0"], "--max-time"),
+        (vec!["--goal-ahead", "0.5"], "--goal-ahead needs --execute"),
+        (
+            vec!["--execute", "--goal-ahead", "-1"],
+            "--goal-ahead must be a positive",
+        ),
     ] {
         let mut a = args.clone();
         a.extend(["--out", d.to_str().unwrap()]);
@@ -125,4 +130,46 @@ fn bad_flags_exit_2_with_a_message() {
         let err = String::from_utf8_lossy(&o.stderr);
         assert!(err.contains(says), "{args:?}: {err}");
     }
+}
+
+#[test]
+fn a_carried_sweep_takes_each_object_to_its_goal_and_reports_its_error() {
+    // Seed 7's first box (27 kg on casters, pushed) carried 0.6 m beyond its start: the CSV's
+    // goal_error_m is the ground truth's distance from the goal, within the 0.05 m for
+    // a push (0.10 m for a pivot), with the footsteps counted, and the summary says so.
+    let d = out_dir("goal");
+    let o = sweep(&[
+        "--count",
+        "1",
+        "--seed",
+        "7",
+        "--execute",
+        "--goal-ahead",
+        "0.6",
+        "--max-time",
+        "300",
+        "--out",
+        d.to_str().unwrap(),
+    ]);
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert_eq!(o.status.code(), Some(0), "{stdout}");
+    let all = rows(&d);
+    let header: Vec<&str> = all[0].split(',').collect();
+    let f: Vec<&str> = all[1].split(',').collect();
+    let col = |name: &str| f[header.iter().position(|h| *h == name).expect(name)];
+    assert_eq!(col("status"), "success", "{}", all[1]);
+    let tol = if col("decided") == "pivot" {
+        0.10
+    } else {
+        0.05
+    };
+    let err: f64 = col("goal_error_m").parse().expect("a goal error");
+    assert!(err <= tol, "{err} m from the goal: {}", all[1]);
+    let dx: f64 = col("dx_m").parse().unwrap();
+    assert!((dx - 0.6).abs() <= tol, "carried {dx} m: {}", all[1]);
+    assert!(col("steps").parse::<usize>().unwrap() > 0, "{}", all[1]);
+    assert!(
+        stdout.lines().any(|l| l.starts_with("goals: 1/1 ")),
+        "{stdout}"
+    );
 }

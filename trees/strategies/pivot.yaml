@@ -28,18 +28,21 @@
 # (4.3 cm on the speaker cabinet at 0.85 m with the 0.05 rad used before; 2.6 cm now), and the
 # first cycle beyond the hands' reach is refused.
 #
-# Speed: 0.1 rad/s for the tip and the rolls, 0.18 rad/s for the turns, a 2.7 s cycle, chosen
+# Speed: 0.15 rad/s for the tip and the rolls, 0.27 rad/s for the turns, a 1.8 s cycle, chosen
 # for the mission's wall time, which is mostly simulated time (README, Performance). Measured
-# for the speaker cabinet, cupboard, bookshelf and PC case: 0.112, 0.164, 0.135, 0.130 m at
-# these durations; 0.121, 0.194, 0.160, 0.129 m at 4/3 of them (and 1.2-1.8 s more wall time);
-# 0.119, 0.198, 0.079, 0.131 m at 8/3 of them (the durations used before). Slower is mostly a
-# little further, but not always, and the outcomes move by centimetres with small changes.
-# Faster, measured in session 15 and not kept: a 1.8 s cycle (0.15 rad/s tips and rolls,
-# 0.27 rad/s turns) pivots the five pivot objects to their goals with 10-18 % less simulated
-# time, but on 300 random boxes (`sweep --count 300 --seed 7 --execute`, at arm's reach) 3 of
-# its 78 pivots lost a hand (the stiff 6000 N/m hands lag a faster reference, and the grip
-# slips over 150 N), against none of 78 at these durations; a 2.1 s cycle (the turns as here)
-# lost 1.
+# (session 15, the five pivot objects to goals 0.6 m ahead, with the stance walks below): every
+# goal reached, 10-18 % less simulated time than the 2.7 s cycle (0.1 and 0.18 rad/s) that
+# came before. Session 15 took it back when 3 of 78 random pivots at arm's reach lost a hand
+# (`sweep --count 300 --seed 7 --execute`; none at 2.7 s): where a hand's arm reached a joint
+# stop, the whole-body IK turned the hip and chest yaws at their rated 3.5 rad/s and yanked the
+# grasps. Since the IK caps those at 1 rad/s (session 16, `IkConfig::speed_limits`), the same
+# sweep pivots all 80 of its pivots with this cycle, and 120 random boxes carried to goals
+# 0.6 m ahead (`sweep --count 120 --seed 7 --execute --goal-ahead 0.6 --max-time 300`) reach
+# 29 of 30 pivot goals in a median 89 s, against 25 of 30 in 132 s at 2.7 s.
+# At arm's reach, earlier sessions measured for the speaker cabinet, cupboard, bookshelf and
+# PC case 0.112, 0.164, 0.135, 0.130 m at the 2.7 s cycle, 0.121, 0.194, 0.160, 0.129 m at 4/3
+# of it and 0.119, 0.198, 0.079, 0.131 m at 8/3 of it: slower is mostly a little further, but
+# not always, and the outcomes move by centimetres with small changes.
 #
 # Each cycle is planned from where the hands say the object is (execute_strategy), and
 # `keep_heading` lets the last turn of a cycle take back the heading lost so far. The robot
@@ -94,28 +97,29 @@ motion:
     # The walk is left out while the stance is within 0.045 m and 0.05 rad of the feet (a cycle
     # moves the object 0.02-0.03 m, so the robot walks every second or third cycle), unless the
     # cycle is out of the arms' reach from where the feet stand: each walk costs ~4.9 s of
-    # simulated time (the 2 s ramp of the held force, then the steps) against a 2.7 s cycle.
+    # simulated time (the 2 s ramp of the held force, then the steps) against a 1.8 s cycle.
     # Measured (session 12, the five pivot objects to goals 0.6 m ahead): 22-28 footsteps and
     # 132-171 s of simulated time instead of 44-70 and 174-276 s, the same success and goal
     # errors (0.018-0.044 m); at 0.06 m and 0.06 rad (every fourth cycle on the 0.25 m wide
     # speaker cabinet) the robot fell in the first step of a walk after four cycles.
-    # `lead_m` (end each walk that far beyond the stance, so the feet use the whole band they
-    # may lag in) is not used: measured in session 15 with lead_m 0.045, 18-20 footsteps
-    # instead of 24-28 with these durations, but the PC case then met two motion errors in its
-    # stance walks and lost its re-grasp 0.12 m short of its goal (with the 1.8 s cycle above
-    # all five reached their goals).
-    - walk: { to: stance, duration_s: 6.0, skip_within_m: 0.045, skip_within_rad: 0.05 }
+    # `lead_m`: each walk ends 0.045 m beyond the stance towards the object, so the feet start
+    # at the near end of the band they may lag in and the cycles use all of it (0.09 m, three
+    # or four cycles) before the next walk, instead of half of it. Measured (session 15, the
+    # five pivot objects to goals 0.6 m ahead, with the 1.8 s cycle): 18-20 footsteps instead
+    # of 26-28 and 90-123 s of simulated time instead of 112-142, every goal reached
+    # (0.02-0.07 m); 0.02 and 0.03 m reached them too, with 20-22 footsteps.
+    - walk: { to: stance, duration_s: 6.0, skip_within_m: 0.045, skip_within_rad: 0.05, lead_m: 0.045 }
     # tip forward onto the front edge
-    - rotate: { about: front_bottom_edge, angle_rad: 0.03, duration_s: 0.3 }
+    - rotate: { about: front_bottom_edge, angle_rad: 0.03, duration_s: 0.2 }
     # left front corner: roll onto it (negative about +x lifts the right corner), turn, roll back
-    - rotate: { about: left_front_corner, axis: [1, 0, 0], angle_rad: -0.03, duration_s: 0.3 }
-    - rotate: { about: left_front_corner, axis: vertical, angle_rad: 0.08, duration_s: 0.45 }
-    - rotate: { about: left_front_corner, axis: [1, 0, 0], angle_rad: 0.03, duration_s: 0.3 }
+    - rotate: { about: left_front_corner, axis: [1, 0, 0], angle_rad: -0.03, duration_s: 0.2 }
+    - rotate: { about: left_front_corner, axis: vertical, angle_rad: 0.08, duration_s: 0.3 }
+    - rotate: { about: left_front_corner, axis: [1, 0, 0], angle_rad: 0.03, duration_s: 0.2 }
     # right front corner: the mirror image, turning back to the original heading
-    - rotate: { about: right_front_corner, axis: [1, 0, 0], angle_rad: 0.03, duration_s: 0.3 }
-    - rotate: { about: right_front_corner, axis: vertical, angle_rad: -0.08, duration_s: 0.45 }
-    - rotate: { about: right_front_corner, axis: [1, 0, 0], angle_rad: -0.03, duration_s: 0.3 }
+    - rotate: { about: right_front_corner, axis: [1, 0, 0], angle_rad: 0.03, duration_s: 0.2 }
+    - rotate: { about: right_front_corner, axis: vertical, angle_rad: -0.08, duration_s: 0.3 }
+    - rotate: { about: right_front_corner, axis: [1, 0, 0], angle_rad: -0.03, duration_s: 0.2 }
     # set it down on its base
-    - rotate: { about: front_bottom_edge, angle_rad: -0.03, duration_s: 0.3 }
+    - rotate: { about: front_bottom_edge, angle_rad: -0.03, duration_s: 0.2 }
 # Stiff hands for the forces of the roll onto one corner (see the top).
 hands: { translation_stiffness_n_m: 6000.0 }
