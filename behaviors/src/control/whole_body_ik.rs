@@ -23,8 +23,9 @@
 //!   until no free joint crosses a limit); while walking, the knees' lower limits are raised
 //!   to keep them bent ([`IkConfig::walking_lower_bounds`]);
 //! * velocity limits: the whole step is scaled by one factor so that every `|dq_i| <=
-//!   v_max,i dt` (`v_max,i`: the rated velocity, or [`IkConfig::speed_limits`]). Uniform scaling keeps the step's direction (so the feet stay on their
-//!   constraint) and stays inside the position box, which contains `dq = 0`.
+//!   v_max,i dt` (`v_max,i`: the rated velocity, or [`IkConfig::speed_limits`]). Uniform
+//!   scaling keeps the step's direction (so the feet stay on their constraint) and stays inside
+//!   the position box, which contains `dq = 0`.
 //!
 //! Why damped least squares rather than a QP (clarabel): the only inequalities are box bounds on
 //! `dq`, which clamping plus re-solving never crosses (though its step is not always the QP's
