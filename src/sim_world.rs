@@ -49,6 +49,7 @@ pub struct SimHook {
     noise: bool,
     zmp_feedback: Option<ZmpFeedbackParams>,
     plan_ahead_s: Option<f64>,
+    feet_on_estimate: Option<bool>,
 }
 
 impl SimHook {
@@ -63,6 +64,7 @@ impl SimHook {
             noise: false,
             zmp_feedback: None,
             plan_ahead_s: None,
+            feet_on_estimate: None,
         }
     }
 
@@ -98,6 +100,13 @@ impl SimHook {
     ) -> Self {
         self.zmp_feedback = zmp_feedback;
         self.plan_ahead_s = plan_ahead_s;
+        self
+    }
+
+    /// Stands the IK's feet on the base estimate or on the walk plan
+    /// (`ControllerConfig::feet_on_estimate`); `None` keeps the controller's default (off).
+    pub fn with_feet_on_estimate(mut self, on: Option<bool>) -> Self {
+        self.feet_on_estimate = on;
         self
     }
 
@@ -179,6 +188,9 @@ fn build(hook: &SimHook, object: Option<&str>, seed: u64) -> Result<SimWorld, St
     }
     if let Some(lead_s) = hook.plan_ahead_s {
         control.gait.plan_ahead_s = lead_s;
+    }
+    if let Some(on) = hook.feet_on_estimate {
+        control.feet_on_estimate = on;
     }
     let controller = Controller::new(model, control).map_err(|e| e.to_string())?;
     let mut ctx = MissionContext::new(

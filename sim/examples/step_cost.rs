@@ -99,37 +99,57 @@ fn run(scene: Scene, seconds: f64) -> Run {
     (wall, cpu, best, s.check(), s.object_x_span_m(), digest(&s))
 }
 
-fn main() {
+const USAGE: &str = "usage: step_cost [--scene standing|box_in_front|holding_20kg|pushing_20kg]... [--runs R] [--seconds S]";
+
+/// The command line: scenes (default all four), runs per scene (default 3) and simulated
+/// seconds per run (default 10); a message for a wrong one.
+fn parse_args() -> Result<(Vec<Scene>, usize, f64), String> {
     let mut scenes = Vec::new();
     let mut runs = 3;
     let mut seconds = 10.0;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
-        let mut value = || args.next().unwrap_or_else(|| panic!("{a} needs a value"));
+        let mut value = || args.next().ok_or(format!("{a} needs a value"));
         match a.as_str() {
             "--scene" => {
-                let v = value();
-                scenes.push(Scene::from_name(&v).unwrap_or_else(|| {
-                    panic!("unknown scene {v}: standing, box_in_front, holding_20kg, pushing_20kg")
-                }));
+                let v = value()?;
+                scenes.push(Scene::from_name(&v).ok_or(format!(
+                    "unknown scene `{v}`: standing, box_in_front, holding_20kg, pushing_20kg"
+                ))?);
             }
             "--runs" => {
-                runs = value()
+                runs = value()?
                     .parse()
                     .ok()
                     .filter(|&r| r > 0)
-                    .expect("--runs needs a positive integer")
+                    .ok_or("--runs needs a positive integer")?
             }
             "--seconds" => {
-                seconds = value()
+                seconds = value()?
                     .parse()
                     .ok()
                     .filter(|&s: &f64| s >= 0.1 && s.is_finite())
-                    .expect("--seconds needs a number >= 0.1")
+                    .ok_or("--seconds needs a number >= 0.1")?
             }
-            _ => panic!("unknown argument {a}"),
+            "-h" | "--help" => return Err(String::new()),
+            _ => return Err(format!("unknown argument `{a}`")),
         }
     }
+    Ok((scenes, runs, seconds))
+}
+
+fn main() -> std::process::ExitCode {
+    let (mut scenes, runs, seconds) = match parse_args() {
+        Ok(a) => a,
+        Err(e) if e.is_empty() => {
+            println!("{USAGE}");
+            return std::process::ExitCode::SUCCESS;
+        }
+        Err(e) => {
+            eprintln!("step_cost: {e}\n{USAGE}");
+            return std::process::ExitCode::from(2);
+        }
+    };
     if scenes.is_empty() {
         scenes = Scene::ALL.to_vec();
     }
@@ -168,4 +188,5 @@ fn main() {
             ok.map_or("true".to_string(), |e| format!("{e:?}")),
         );
     }
+    std::process::ExitCode::SUCCESS
 }

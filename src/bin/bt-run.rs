@@ -64,7 +64,8 @@ fn main() -> ExitCode {
     };
     let mut hook = haul::sim_world::SimHook::for_data_root(&root)
         .with_noise(args.noise)
-        .with_walking(args.zmp_feedback, args.plan_ahead);
+        .with_walking(args.zmp_feedback, args.plan_ahead)
+        .with_feet_on_estimate(args.feet_on_estimate);
     if let Some(dir) = &args.strategies {
         if !dir.is_dir() {
             eprintln!("bt-run: --strategies `{}` is not a folder", dir.display());

@@ -64,6 +64,10 @@ struct Args {
     /// HRP-2-class sensor noise and biases (as bt-run --noise), seeded per object.
     #[arg(long)]
     noise: bool,
+    /// Where the IK stands the feet (as bt-run --feet-on-estimate): `off` (default) on the walk
+    /// plan, `on` on the base estimate.
+    #[arg(long, value_name = "on|off", value_parser = haul::cli::parse_on_off)]
+    feet_on_estimate: Option<bool>,
     /// Grid mode instead of random draws: MASSESxFRICTIONS points, mass 1-40 kg by friction
     /// 0.02-0.9, at one shape (0.45 x 0.35 x 0.9 m, grasp at 0.75 m).
     #[arg(long, value_name = "NxM")]
@@ -187,6 +191,7 @@ fn main() -> ExitCode {
         }),
         objects_dir,
         noise: args.noise,
+        feet_on_estimate: args.feet_on_estimate,
         seed: args.seed,
         max_time_s: args.max_time,
         goal_ahead_m: args.goal_ahead,

@@ -25,6 +25,8 @@ pub struct RunSpec {
     pub objects_dir: PathBuf,
     /// Sensor noise on (`--noise`).
     pub noise: bool,
+    /// `--feet-on-estimate`: `None` keeps the controller's default.
+    pub feet_on_estimate: Option<bool>,
     /// The sweep's seed (each object's sim seed derives from it and the index).
     pub seed: u64,
     /// Simulation-time cap per object, s.
@@ -137,7 +139,9 @@ fn run_into(
     let path = spec.objects_dir.join(format!("{}.yaml", object.name()));
     std::fs::write(&path, object.to_yaml(expected))
         .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
-    let hook = SimHook::new(&spec.root).with_noise(spec.noise);
+    let hook = SimHook::new(&spec.root)
+        .with_noise(spec.noise)
+        .with_feet_on_estimate(spec.feet_on_estimate);
     let mut registry = Registry::new();
     hook.register(&mut registry).map_err(|e| e.to_string())?;
     let mut tree = Loader::new(&registry)

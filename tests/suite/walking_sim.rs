@@ -194,6 +194,7 @@ fn bt_run_walks_a_mission_tree_without_zmp_feedback_and_rejects_bad_gains() {
         ("--zmp-feedback", "1.0,-4", "two gains > 0"),
         ("--zmp-feedback", "on", "`off` or two gains"),
         ("--plan-ahead", "3", "from 0 to 1.6"),
+        ("--feet-on-estimate", "yes", "`on` or `off`"),
     ] {
         let o = common::bt_run(&["trees/examples/walk.yaml", flag, value]);
         let err = String::from_utf8_lossy(&o.stderr);

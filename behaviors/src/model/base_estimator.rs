@@ -30,6 +30,7 @@ pub struct BaseEstimator {
     feet: [FrameId; 2],
     anchors: [Option<Isometry3<f64>>; 2],
     estimate: Isometry3<f64>,
+    follow_yaw: bool,
 }
 
 fn flatten(pose: &Isometry3<f64>) -> Isometry3<f64> {
@@ -59,6 +60,7 @@ impl BaseEstimator {
             feet,
             anchors: [None, None],
             estimate: Isometry3::identity(),
+            follow_yaw: false,
         })
     }
 
@@ -119,6 +121,12 @@ impl BaseEstimator {
         Ok(())
     }
 
+    /// Whether a supporting foot's anchor takes the measured yaw every update (off: the yaw it
+    /// had when it came into support). See `control::gait::feet_on_estimate`.
+    pub fn set_follow_yaw(&mut self, on: bool) {
+        self.follow_yaw = on;
+    }
+
     /// Current anchors of the feet, `[left, right]`; `None` while a foot is in the air.
     pub fn anchors(&self) -> [Option<Isometry3<f64>>; 2] {
         self.anchors
@@ -170,11 +178,19 @@ impl BaseEstimator {
             self.estimate.translation.vector
         };
         self.estimate = Isometry3::from_parts(Translation3::from(p_b), r_b);
-        // A foot newly in support is anchored where this estimate puts it, made flat.
+        // A foot newly in support is anchored where this estimate puts it, made flat; with
+        // `follow_yaw`, a foot already in support keeps its position and takes the yaw the IMU
+        // and the encoders measure (a foot that turns on the floor is seen turning).
         for (i, &supporting) in support.iter().enumerate() {
-            if supporting && self.anchors[i].is_none() {
-                let foot_b = self.local.frame_pose(self.feet[i]).unwrap_or_default();
-                self.anchors[i] = Some(flatten(&(self.estimate * foot_b)));
+            if !supporting {
+                continue;
+            }
+            let foot_b = self.local.frame_pose(self.feet[i]).unwrap_or_default();
+            let measured = flatten(&(self.estimate * foot_b));
+            match &mut self.anchors[i] {
+                None => self.anchors[i] = Some(measured),
+                Some(anchor) if self.follow_yaw => anchor.rotation = measured.rotation,
+                Some(_) => {}
             }
         }
         Ok(self.estimate)

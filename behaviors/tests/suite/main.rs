@@ -3,6 +3,7 @@
 //! and the binary is linked once. Run one file's tests with `--test suite NAME::`.
 
 mod common;
+mod control_feet_on_estimate;
 mod control_force_estimator;
 mod control_force_limit;
 mod control_impedance;

@@ -24,7 +24,8 @@ use nalgebra::{Isometry3, Vector2, Vector3};
 
 use crate::control::force_estimator::{ForceEstimator, ForceEstimatorParams};
 use crate::control::gait::{
-    GaitParams, Stabilizer, StabilizerParams, WalkPlan, ZmpFeedback, ZmpFeedbackParams,
+    FeetOnEstimate, GaitParams, Stabilizer, StabilizerParams, WalkPlan, ZmpFeedback,
+    ZmpFeedbackParams,
 };
 use crate::control::impedance::{HandImpedance, ImpedanceParams};
 use crate::control::motion_error::{MotionErrorDetector, MotionErrorParams, MotionEvent};
@@ -94,6 +95,12 @@ pub struct ControllerConfig {
     pub stabilizer: StabilizerParams,
     /// ZMP feedback on the CoM command (the CoM–ZMP regulator), active while walking.
     pub zmp_feedback: ZmpFeedbackParams,
+    /// The IK's feet where the base estimate puts them, not where the walk plan put them
+    /// (`gait::feet_on_estimate`): a supporting foot's target is its anchor, whose yaw follows
+    /// the IMU and the encoders, and each swing lands on the plan's footstep from where the
+    /// foot really lifted off. Off by default: it carries every random lift and push to its
+    /// goal but pivots fewer (README, Walking, "The feet on the estimate").
+    pub feet_on_estimate: bool,
 }
 
 impl Default for ControllerConfig {
@@ -111,6 +118,7 @@ impl Default for ControllerConfig {
             gait: GaitParams::default(),
             stabilizer: StabilizerParams::default(),
             zmp_feedback: ZmpFeedbackParams::default(),
+            feet_on_estimate: false,
         }
     }
 }
@@ -195,6 +203,8 @@ pub struct Controller {
     carry_from: Option<Isometry3<f64>>,
     stabilizer: Stabilizer,
     zmp_feedback: ZmpFeedback,
+    /// The IK's feet on the base estimate (`gait::feet_on_estimate`).
+    feet_on_estimate: FeetOnEstimate,
     /// The wrist sensors' offset calibration, over the run's first 0.2 s.
     wrist_tare: WristTare,
     /// Footsteps of the walks already over.
@@ -243,6 +253,7 @@ impl Controller {
         config.gait.validate().map_err(ControlError::BadConfig)?;
         let stabilizer = Stabilizer::new(config.stabilizer);
         let zmp_feedback = ZmpFeedback::new(config.zmp_feedback);
+        let feet_on_estimate = FeetOnEstimate::new(config.feet_on_estimate);
         let zmp = ZmpModifier::new(model.total_mass_kg())
             .map_err(|e| ControlError::BadConfig(format!("{e}")))?;
         Ok(Controller {
@@ -263,6 +274,7 @@ impl Controller {
             carry_from: None,
             stabilizer,
             zmp_feedback,
+            feet_on_estimate,
             wrist_tare: WristTare::new(),
             steps_before_walk: 0,
             carried: Isometry3::identity(),

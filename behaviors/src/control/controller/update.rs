@@ -90,6 +90,7 @@ impl Controller {
             [&sole_names[0], &sole_names[1]],
         )
         .map_err(ControlError::Model)?;
+        base_estimator.set_follow_yaw(self.feet_on_estimate.on);
         let base = base_estimator
             .start(&frame.q, &frame.imu.orientation)
             .map_err(ControlError::Model)?;
@@ -147,7 +148,15 @@ impl Controller {
         // 0. The walk's plan now: feet, support, the gait's ZMP reference (standing: the feet
         // where they stand and the support centre).
         let plan = self.walk.as_ref();
-        let planned_feet = plan.map_or(run.feet, |p| p.feet(t));
+        let mut planned_feet = plan.map_or(run.feet, |p| p.feet(t));
+        if self.feet_on_estimate.on {
+            planned_feet = self.feet_on_estimate.apply(
+                &planned_feet,
+                &run.base_estimator.anchors(),
+                plan.and_then(|p| p.swing_at(t)),
+                self.config.dt_s,
+            );
+        }
         let plan_support = plan.map_or([true, true], |p| p.phase(t).supporting());
         let gait_zmp_m = plan.map_or(run.zmp_ref_m, |p| p.zmp_m(t));
         // A foot supports when the plan puts it down and its sole carries load (a late

@@ -12,18 +12,21 @@
 //! Frames: world, right-handed, z up; a foot's pose is its sole frame (`LLEG_FT`, `RLEG_FT`:
 //! on the sole, under the ankle), flat on the floor. Times are sim time, s.
 //!
+//! * [`feet_on_estimate`]: the IK's feet where the base estimate puts them;
 //! * [`footstep`]: one footstep and the gait's timing and stride limits;
 //! * [`footstep_planner`]: footsteps from where the feet stand to a goal pose;
 //! * [`walk_plan`]: the walking pattern over time (ZMP reference, swing feet, support phase);
 //! * [`stabilizer`]: foot damping control of the measured ZMP towards the reference;
 //! * [`zmp_feedback`]: the CoM–ZMP regulator, ZMP feedback on the CoM command.
 
+pub mod feet_on_estimate;
 pub mod footstep;
 pub mod footstep_planner;
 pub mod stabilizer;
 pub mod walk_plan;
 pub mod zmp_feedback;
 
+pub use feet_on_estimate::FeetOnEstimate;
 pub use footstep::{Footstep, GaitParams};
 pub use footstep_planner::{PlanError, plan_footsteps};
 pub use stabilizer::{Stabilizer, StabilizerParams};

@@ -305,6 +305,18 @@ impl WalkPlan {
         feet
     }
 
+    /// The swing under way at `time_s`: the swinging foot's side and the swing's progress in
+    /// `[0, 1]`; `None` outside a swing.
+    pub fn swing_at(&self, time_s: f64) -> Option<(Side, f64)> {
+        match self.segment_at(time_s) {
+            Some((seg, s)) => match seg.kind {
+                Kind::Swing { step } => Some((self.steps[step].side, s)),
+                _ => None,
+            },
+            None => None,
+        }
+    }
+
     /// Which feet support the robot at `time_s` (double support outside the plan).
     pub fn phase(&self, time_s: f64) -> SupportPhase {
         match self.segment_at(time_s) {
