@@ -71,6 +71,42 @@ fn the_cupboard_is_regrasped_after_the_approach_and_pivoted_at_arms_reach() {
     assert!(dx >= 0.10, "pivoted {dx} m: {s}");
 }
 
+/// A box that slides at 90 % of the tilt/slide probe's push cap (53 N of friction against
+/// 2 x 30 N) is pushed 0.6 m to its goal within the issue's 0.05 m: `push.yaml`'s preload
+/// starts the push with 0.8 of the force the probe saw it slide at (the note says so), where
+/// from zero the 400 N/m hands gave only 24 N within the motion-error detector's 0.03 m.
+#[test]
+fn a_box_sliding_near_the_push_cap_is_pushed_to_its_goal_from_the_probes_force() {
+    let path = "tests/objects/push_heavy_near_cap.yaml";
+    let s = common::carried_to_goal(path, 0.6, "push");
+    let err = s["goal_error_m"].as_f64().expect("goal_error_m");
+    assert!(err <= 0.05, "{err} m from the goal: {s}");
+    let notes = s["notes"].to_string();
+    let preloaded = notes
+        .split("target force preloaded to ")
+        .nth(1)
+        .and_then(|r| r.split(' ').next())
+        .and_then(|v| v.parse::<f64>().ok())
+        .expect("a preload note");
+    // What the probe measured per hand is the friction's half, mu m g / 2 = 0.1642 x 32.86 kg
+    // x 9.81 / 2 = 26.5 N, plus what its 8 N/s ramp added by the verdict (at most 0.2 s
+    // after the slide began, issue 12: 1.6 N); the preload is 0.8 of it (printed to 0.1 N).
+    let measured = s["spo"]
+        .as_array()
+        .and_then(|v| v.iter().find(|p| p["probe"] == "tilt_slide"))
+        .and_then(|p| p["values"]["force_per_hand_n"].as_f64())
+        .expect("the probe's force_per_hand_n");
+    let statics = 0.1642 * 32.8641 * 9.81 / 2.0;
+    assert!(
+        (measured - statics).abs() <= 1.6,
+        "probe measured {measured} N per hand, statics {statics:.2} N"
+    );
+    assert!(
+        (preloaded - 0.8 * measured).abs() <= 0.051,
+        "preloaded {preloaded} N of {measured}"
+    );
+}
+
 /// With the IK's feet on the base estimate (`--feet-on-estimate on`), a light tall box lifted
 /// and carried 0.6 m keeps to its plan while the feet turn on the floor, and is put down within
 /// the issue's 0.05 m of its goal (with the feet on the walk plan it turned 2.6 degrees with

@@ -39,10 +39,11 @@ fn disturbed(object: &str, tag: &str, disturbances: &str) -> PathBuf {
 #[test]
 fn a_scripted_push_is_detected_as_a_motion_error_and_the_tree_retries() {
     // The paper carton (1.0 m beyond the probing stance, so the mission walks there first) is
-    // pushed from 21.45 s on (its probes end by then) in 4 s cycles; a person holds it back with
-    // 85 N for 1 s from t = 26.5 s, 1 s into the second cycle, against the push's ~25 N
-    // (friction 0.2 x 122.6 N).
-    let (hold_from_s, hold_s) = (26.5, 1.0);
+    // pushed from 23.45 s on (its probes end at 21.45 s, and push.yaml's preload of the target
+    // force takes 2 s) in 4 s cycles; a person holds it back with 85 N for 1 s from
+    // t = 28.5 s, 1 s into the second cycle, against the push's ~25 N (friction
+    // 0.2 x 122.6 N).
+    let (hold_from_s, hold_s) = (28.5, 1.0);
     let object = disturbed(
         "paper_carton",
         "push",

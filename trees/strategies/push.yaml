@@ -24,6 +24,14 @@ motion:
   # With a goal: the first cycle pushes 0.06 m at arm's reach, then walks behind the object
   # pushing it the rest of the way (the hands move with the body, the force held by eq. (29)).
   until_goal: { tolerance_m: 0.05, max_cycles: 3 }
+  # Before the first cycle the target force ramps to 0.8 of what each hand pushed with when the
+  # probe saw the object slide (behaviors/src/leaves/probe_preload.rs says why): from zero,
+  # eq. (29) catches up with a 1 s time constant, and meanwhile the hands' 400 N/m give only
+  # 2 x 400 x 0.03 = 24 N before the motion-error detector's 0.03 m, so boxes with 53-58 N of
+  # friction stopped in their first cycle (session 17: three of seed 7's 34 random pushes).
+  # The hands stay soft, so a person holding the object back is still a motion error
+  # (Fig. 16 (13)-(14)).
+  preload: 0.8
   steps:
     - translate: { by_m: [0.06, 0, 0], duration_s: 3.0 }
     - hold: { duration_s: 1.0 }

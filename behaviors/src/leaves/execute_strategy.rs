@@ -42,6 +42,7 @@ use crate::control::motion_error::MotionEvent;
 use crate::leaves::context::MissionContext;
 use crate::leaves::cycle_hold::{StrategyHold, apply_stance_walk_hold};
 use crate::leaves::fail;
+use crate::leaves::probe_preload::{preload_wait_s, request_preload};
 use crate::leaves::strategy_cycle::{
     CyclePlan, CycleRefused, CycleWalking, Part, StanceWalkDue, begin_cycle, believed_after_cycle,
     believed_after_error, operational_direction, stance_walk_due, wrap_angle,
@@ -135,6 +136,8 @@ impl ExecuteStrategy {
             .get(&name)
             .ok_or_else(|| format!("unknown strategy `{name}`"))?
             .clone();
+        // The motion waits for a `preload` of the target force (`probe_preload`).
+        let t0 = t0 + preload_wait_s(m, &strat);
         let pair = m
             .object
             .grasp_pair(&grasp)
@@ -200,6 +203,7 @@ impl ExecuteStrategy {
         let c = &mut m.controller;
         hold.apply(c).map_err(|e| e.to_string())?;
         let events_seen = c.state().events.len();
+        let preload_n = request_preload(m, &strat, &dir)?;
         let cycles = match (strat.motion.until_goal, walking.goal) {
             (Some(_), Some(_)) => strat.motion.goal_max_cycles,
             _ => strat.motion.cycles,
@@ -208,10 +212,15 @@ impl ExecuteStrategy {
         m.record.note(
             t0,
             format!(
-                "execute_strategy: {name} with grasp `{grasp}`, cycle(s) {first_cycle}-{cycles} of {:.2} s, each planned from the believed pose, estimator {} along {:?}",
+                "execute_strategy: {name} with grasp `{grasp}`, cycle(s) {first_cycle}-{cycles} of {:.2} s, each planned from the believed pose, estimator {} along {:?}{}",
                 plan.end_time_s() - t0,
                 if estimator { "on" } else { "off" },
-                [dir.x, dir.y, dir.z]
+                [dir.x, dir.y, dir.z],
+                if preload_n > 0.0 {
+                    format!(", target force preloaded to {preload_n:.1} N per hand first")
+                } else {
+                    String::new()
+                }
             ),
         );
         self.run = Some(Run {

@@ -26,6 +26,7 @@ pub mod grasp_approach;
 pub mod hands;
 pub mod key_motion_spo;
 pub mod leaving_floor_spo;
+pub mod probe_preload;
 pub mod record;
 pub mod strategy_cycle;
 pub mod strategy_goal;

@@ -271,6 +271,9 @@ impl TiltSlideSpo {
                 ),
                 ("betadot_th_rad_s".into(), betadot_th),
                 ("rate_window_s".into(), v.rate_window_s),
+                // What each hand pushed with at the verdict (the mean over both, N; a strategy's
+                // `preload` starts from it).
+                ("force_per_hand_n".into(), push_per_hand_n(m)),
             ],
         });
         unload_after_verdict(&mut m.controller, UNLOAD_RAMP_S)?;
@@ -282,6 +285,13 @@ impl TiltSlideSpo {
             .map_err(|e| e.to_string())?;
         Ok(Status::Running)
     }
+}
+
+/// The mean over both hands of the measured force the object pushes each hand back with
+/// (along −x, robot_io sign), N.
+fn push_per_hand_n(m: &MissionContext) -> f64 {
+    let w = &m.controller.state().hand_wrench;
+    -0.5 * (w[0].force.x + w[1].force.x)
 }
 
 impl Leaf<MissionContext> for TiltSlideSpo {

@@ -406,6 +406,8 @@ struct RawMotion {
     until_out_of_reach: bool,
     #[serde(default)]
     until_goal: Option<UntilGoal>,
+    #[serde(default)]
+    preload: Option<Finite>,
     #[serde(with = "serde_yaml::with::singleton_map_recursive")]
     steps: Vec<Step>,
 }
@@ -450,6 +452,12 @@ pub struct MotionSpec {
     /// With a goal and `until_goal`, the most cycles (`until_goal: {max_cycles}`, default
     /// `cycles`).
     pub goal_max_cycles: usize,
+    /// `preload: F` (0 < F <= 1): before the first cycle the hands' target force ramps to F
+    /// times the force per hand the key motion's probe pushed with at its verdict, along the
+    /// operational direction, and the motion starts when the ramp ends
+    /// (`leaves::probe_preload`). Default: none (the target force starts at zero and eq. (29)
+    /// raises it).
+    pub preload: Option<f64>,
 }
 
 impl TryFrom<RawMotion> for MotionSpec {
@@ -483,7 +491,13 @@ impl TryFrom<RawMotion> for MotionSpec {
             }
             None => None,
         };
+        let preload = match r.preload.map(Finite::get) {
+            Some(f) if f > 0.0 && f <= 1.0 => Some(f),
+            Some(f) => return Err(format!("preload {f} must be in (0, 1]")),
+            None => None,
+        };
         Ok(MotionSpec {
+            preload,
             cycles: r.cycles,
             steps: r.steps,
             keep_heading: r.keep_heading,

@@ -337,3 +337,20 @@ fn a_rate_list_with_windows_parses_and_misplaced_windows_are_refused() {
     assert!(e.message.contains("empty `rate` list"), "{e}");
     assert!(e.line_column.is_some(), "{e}");
 }
+
+#[test]
+fn a_preload_is_a_fraction_in_zero_to_one() {
+    let s = Strategy::from_yaml_str(GOOD, "good.yaml").expect("parses");
+    assert_eq!(s.motion.preload, None, "no preload unless asked");
+    let src = GOOD.replacen("cycles: 2", "cycles: 2\n  preload: 0.8", 1);
+    let s = Strategy::from_yaml_str(&src, "preload.yaml").expect("parses");
+    assert_eq!(s.motion.preload, Some(0.8));
+    for bad in ["0", "1.5", "-0.2"] {
+        let e = error_of("cycles: 2", &format!("cycles: 2\n  preload: {bad}"));
+        assert!(
+            e.message.contains("preload") && e.message.contains("(0, 1]"),
+            "{bad}: {e}"
+        );
+        assert!(e.line_column.is_some(), "{bad}: {e}");
+    }
+}
