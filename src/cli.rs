@@ -165,11 +165,11 @@ pub struct Args {
     /// README, Walking).
     #[arg(long, value_name = "SECONDS", value_parser = parse_plan_ahead)]
     pub plan_ahead: Option<f64>,
-    /// Where the whole-body IK stands the feet: `off` (default) where the walk plan put them,
-    /// so that where they really landed and their turning on the floor carry into the hands;
-    /// `on` where the base estimate measures them (IMU and leg kinematics), each step landing
-    /// on the plan's footstep. Measured on random boxes carried 0.6 m: `on` carries every lift
-    /// and push to its goal, but fewer pivots (README, Walking).
+    /// Where the whole-body IK stands the feet until a strategy says otherwise (its `feet:`;
+    /// lift.yaml and push.yaml say `estimate`, pivot.yaml `plan`): `off` (default) where the
+    /// walk plan put them, so that where they really landed and their turning on the floor carry
+    /// into the hands; `on` where the base estimate measures them (IMU and leg kinematics), each
+    /// step landing on the plan's footstep (README, Walking).
     #[arg(long, value_name = "on|off", value_parser = parse_on_off)]
     pub feet_on_estimate: Option<bool>,
 }

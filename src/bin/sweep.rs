@@ -64,8 +64,8 @@ struct Args {
     /// HRP-2-class sensor noise and biases (as bt-run --noise), seeded per object.
     #[arg(long)]
     noise: bool,
-    /// Where the IK stands the feet (as bt-run --feet-on-estimate): `off` (default) on the walk
-    /// plan, `on` on the base estimate.
+    /// Where the IK stands the feet until a strategy's `feet:` says otherwise (as bt-run
+    /// --feet-on-estimate): `off` (default) on the walk plan, `on` on the base estimate.
     #[arg(long, value_name = "on|off", value_parser = haul::cli::parse_on_off)]
     feet_on_estimate: Option<bool>,
     /// Grid mode instead of random draws: MASSESxFRICTIONS points, mass 1-40 kg by friction

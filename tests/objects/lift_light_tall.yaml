@@ -2,7 +2,7 @@
 # probing stance: 2.9 kg, 1.1 m tall, slippery floor. Carried 0.6 m, the robot's feet turn
 # on the floor as they support (README, Known gaps), and with the IK's feet on the walk plan
 # the box turned with them, 2.6 degrees off its plan at the put-down, which the motion error
-# stopped; with `--feet-on-estimate on` it keeps its heading.
+# stopped; with lift.yaml's `feet: estimate` it keeps its heading.
 name: lift_light_tall
 description: "2.9 kg, 1.1 m tall box on a slippery floor: lifted and carried"
 expected_strategy: lift

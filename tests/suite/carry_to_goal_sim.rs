@@ -107,14 +107,15 @@ fn a_box_sliding_near_the_push_cap_is_pushed_to_its_goal_from_the_probes_force()
     );
 }
 
-/// With the IK's feet on the base estimate (`--feet-on-estimate on`), a light tall box lifted
-/// and carried 0.6 m keeps to its plan while the feet turn on the floor, and is put down within
-/// the 0.05 m of its goal (with the feet on the walk plan it turned 2.6 degrees with
-/// them and the motion error stopped the put-down, README, Walking).
+/// With the IK's feet on the base estimate while lifting (`lift.yaml`'s `feet: estimate`), a
+/// light tall box lifted and carried 0.6 m keeps to its plan while the feet turn on the floor,
+/// and is put down within the 0.05 m of its goal and within the motion-error detector's
+/// 0.03 m of its line (with the IK's feet on the walk plan it turned 2.6 degrees with them and
+/// the motion error stopped the put-down, README, Walking).
 #[test]
-fn with_the_feet_on_the_estimate_a_light_tall_box_is_carried_to_its_goal() {
+fn a_light_tall_box_is_carried_to_its_goal_on_the_measured_feet() {
     let path = "tests/objects/lift_light_tall.yaml";
-    let s = common::carried_to_goal_with(path, 0.6, "lift", &["--feet-on-estimate", "on"]);
+    let s = common::carried_to_goal(path, 0.6, "lift");
     let err = s["goal_error_m"].as_f64().expect("goal_error_m");
     assert!(err <= 0.05, "{err} m from the goal: {s}");
     let dy = s["object_displacement_m"][1].as_f64().unwrap();

@@ -19,3 +19,8 @@ motion:
     - walk: { to: goal, duration_s: 30.0 }    # with a goal: walk the rest of the way with it
     - hold: { duration_s: 0.5 }
     - raise: { dz_m: -0.07, duration_s: 2.0 }                 # put it down
+# The IK stands on the measured feet while lifting and carrying (README, Walking, "The feet on
+# the estimate"): the feet turn on the floor as they support (a simulator creep), and with the
+# IK on the walk plan a light box turned with them, 2.6 degrees at its put-down, and the motion
+# error stopped it (session 17: 3 of seed 7's 44 random lifts, 7 of seed 9's 37).
+feet: estimate

@@ -123,3 +123,8 @@ motion:
     - rotate: { about: front_bottom_edge, angle_rad: -0.03, duration_s: 0.2 }
 # Stiff hands for the forces of the roll onto one corner (see the top).
 hands: { translation_stiffness_n_m: 6000.0 }
+# The IK stands on the walk plan's feet: between stance walks the feet turn 2-5 degrees through
+# three or four cycles, and on the measured feet each walk took that back in its first swing
+# and six of seed 7's 30 random pivots missed their goals (README, Walking, "The feet on the
+# estimate").
+feet: plan

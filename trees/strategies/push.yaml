@@ -36,3 +36,5 @@ motion:
     - translate: { by_m: [0.06, 0, 0], duration_s: 3.0 }
     - hold: { duration_s: 1.0 }
     - walk: { to: goal, duration_s: 30.0 }
+# The IK stands on the measured feet while pushing (as lift.yaml; README, Walking).
+feet: estimate

@@ -201,6 +201,9 @@ impl ExecuteStrategy {
             grip_k,
         );
         let c = &mut m.controller;
+        if let Some(feet) = strat.feet {
+            c.set_feet_on_estimate(feet == crate::strategy::FeetMode::Estimate);
+        }
         hold.apply(c).map_err(|e| e.to_string())?;
         let events_seen = c.state().events.len();
         let preload_n = request_preload(m, &strat, &dir)?;

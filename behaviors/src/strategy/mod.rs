@@ -21,5 +21,5 @@ pub use key_motion::{
     Entry, GRASP_HEIGHT_PARAM, KeyMotion, Level, Measured, Params, Pattern, ResolvedPattern, Value,
 };
 pub use primitive::{AxisSpec, HullFeature, MotionSpec, Step, TranslateFrame, Walk, WalkTarget};
-pub use spec::{GraspRule, HandsSpec, Strategy, StrategySet};
+pub use spec::{FeetMode, GraspRule, HandsSpec, Strategy, StrategySet};
 pub use trajectory::{MotionPlan, PoseSample, min_jerk, min_jerk_rate, pose_vector};

@@ -55,6 +55,23 @@ pub struct Strategy {
     /// pushing, pivoting and tumbling).
     #[serde(default)]
     pub hands: HandsSpec,
+    /// Where the whole-body IK stands the feet while the strategy runs (`feet: estimate` or
+    /// `feet: plan`; absent: as the controller is, `ControllerConfig::feet_on_estimate`).
+    /// `estimate` keeps the hands on their targets while the feet turn on the floor, which
+    /// carries light lifted boxes straight; a strategy that stands through several cycles
+    /// between walks (pivoting) keeps `plan` (README, Walking, "The feet on the estimate").
+    #[serde(default)]
+    pub feet: Option<FeetMode>,
+}
+
+/// `feet:` of a strategy.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FeetMode {
+    /// The IK's feet where the walk plan put them.
+    Plan,
+    /// The IK's feet where the base estimate measures them.
+    Estimate,
 }
 
 /// A strategy's hold on the object during execution (`hands:` in the YAML).

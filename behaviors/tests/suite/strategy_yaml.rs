@@ -1,7 +1,7 @@
 //! Strategy YAML: the shipped files load, and bad files give located errors.
 
 use haul_behaviors::strategy::{
-    AxisSpec, Entry, GraspRule, HullFeature, Level, Step, Strategy, StrategySet, Value,
+    AxisSpec, Entry, FeetMode, GraspRule, HullFeature, Level, Step, Strategy, StrategySet, Value,
 };
 use std::path::Path;
 
@@ -353,4 +353,28 @@ fn a_preload_is_a_fraction_in_zero_to_one() {
         );
         assert!(e.line_column.is_some(), "{bad}: {e}");
     }
+}
+
+#[test]
+fn feet_are_on_the_plan_or_the_estimate_and_nothing_else() {
+    let s = Strategy::from_yaml_str(GOOD, "good.yaml").expect("parses");
+    assert_eq!(s.feet, None, "absent: as the controller is");
+    for (text, want) in [("plan", FeetMode::Plan), ("estimate", FeetMode::Estimate)] {
+        let src = format!("{GOOD}feet: {text}\n");
+        let s = Strategy::from_yaml_str(&src, "feet.yaml").expect("parses");
+        assert_eq!(s.feet, Some(want));
+    }
+    let src = format!("{GOOD}feet: measured\n");
+    let e = Strategy::from_yaml_str(&src, "bad.yaml").expect_err("must fail");
+    assert!(
+        e.message.contains("measured") && e.message.contains("estimate"),
+        "{e}"
+    );
+    assert!(e.line_column.is_some(), "{e}");
+    // The shipped strategies: lift and push on the estimate, pivot on the plan.
+    let set = StrategySet::load_dir(dir()).expect("shipped set");
+    let feet = |n: &str| set.get(n).and_then(|s| s.feet);
+    assert_eq!(feet("lift"), Some(FeetMode::Estimate));
+    assert_eq!(feet("push"), Some(FeetMode::Estimate));
+    assert_eq!(feet("pivot"), Some(FeetMode::Plan));
 }

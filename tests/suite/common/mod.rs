@@ -51,23 +51,16 @@ pub fn start_x_m(path: &str) -> f64 {
 /// `strategy` decided, success, no fall, the goal reported, and steps taken. Returns the
 /// summary.
 pub fn carried_to_goal(path: &str, ahead_m: f64, strategy: &str) -> Value {
-    carried_to_goal_with(path, ahead_m, strategy, &[])
-}
-
-/// As [`carried_to_goal`], with more `bt-run` flags.
-pub fn carried_to_goal_with(path: &str, ahead_m: f64, strategy: &str, flags: &[&str]) -> Value {
     let goal_x = ((start_x_m(path) + ahead_m) * 1000.0).round() / 1000.0;
     let goal = format!("{goal_x:.3},0");
-    let mut args = vec![
+    let s = bt_run_summary(&[
         "trees/carry.yaml",
         "--object",
         path,
         "--goal",
         &goal,
         "--json",
-    ];
-    args.extend_from_slice(flags);
-    let s = bt_run_summary(&args);
+    ]);
     assert_eq!(s["strategy"], strategy, "{path}: {s}");
     assert_eq!(s["status"], "success", "{path}: {s}");
     assert_eq!(s["fell"], false, "{path}: {s}");

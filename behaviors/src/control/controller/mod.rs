@@ -484,6 +484,21 @@ impl Controller {
         Ok(())
     }
 
+    /// Stands the IK's feet on the base estimate (`on`) or on the walk plan
+    /// ([`ControllerConfig::feet_on_estimate`], `gait::feet_on_estimate`); switched off, the
+    /// offsets fade back to the plan at the rate limits. A strategy's `feet:` sets it.
+    pub fn set_feet_on_estimate(&mut self, on: bool) {
+        self.feet_on_estimate.on = on;
+        if let Some(run) = self.running.as_mut() {
+            run.base_estimator.set_follow_yaw(on);
+        }
+    }
+
+    /// Whether the IK's feet stand on the base estimate.
+    pub fn feet_on_estimate(&self) -> bool {
+        self.feet_on_estimate.on
+    }
+
     /// Asks a gripper to close (grasp) or open (release) in the next command.
     pub fn grip(&mut self, side: Side, request: GripRequest) {
         self.grip[side.index()] = request;

@@ -149,7 +149,7 @@ impl Controller {
         // where they stand and the support centre).
         let plan = self.walk.as_ref();
         let mut planned_feet = plan.map_or(run.feet, |p| p.feet(t));
-        if self.feet_on_estimate.on {
+        if self.feet_on_estimate.active() {
             planned_feet = self.feet_on_estimate.apply(
                 &planned_feet,
                 &run.base_estimator.anchors(),

@@ -55,7 +55,12 @@ impl FeetOnEstimate {
         }
     }
 
-    /// The IK's feet for this period: `planned` (the plan's feet, world) moved onto `anchors`
+    /// Whether [`FeetOnEstimate::apply`] must run: on, or off with offsets still fading out.
+    pub fn active(&self) -> bool {
+        self.on || self.applied.iter().any(|a| *a != Isometry3::identity())
+    }
+
+    /// The IK's feet for this period (off: the offsets applied so far fade to none): `planned` (the plan's feet, world) moved onto `anchors`
     /// (the estimator's, `None` for a foot not in support) for the supporting feet, and by the
     /// fading lift-off offset for the foot that `swing` says swings (`(side, progress)`).
     pub fn apply(
@@ -68,6 +73,8 @@ impl FeetOnEstimate {
         let mut out = *planned;
         for i in 0..2 {
             let wanted = match anchors[i] {
+                // Switched off: the offsets fade back to the plan at the rate limits.
+                _ if !self.on => Isometry3::identity(),
                 Some(anchor) => {
                     let w = planned[i].inverse() * anchor;
                     self.at_lift_off[i] = self.applied[i];
