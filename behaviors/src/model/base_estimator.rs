@@ -185,12 +185,14 @@ impl BaseEstimator {
             if !supporting {
                 continue;
             }
+            if self.anchors[i].is_some() && !self.follow_yaw {
+                continue;
+            }
             let foot_b = self.local.frame_pose(self.feet[i]).unwrap_or_default();
             let measured = flatten(&(self.estimate * foot_b));
             match &mut self.anchors[i] {
+                Some(anchor) => anchor.rotation = measured.rotation,
                 None => self.anchors[i] = Some(measured),
-                Some(anchor) if self.follow_yaw => anchor.rotation = measured.rotation,
-                Some(_) => {}
             }
         }
         Ok(self.estimate)
