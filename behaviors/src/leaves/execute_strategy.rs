@@ -42,7 +42,7 @@ use crate::control::motion_error::MotionEvent;
 use crate::leaves::context::MissionContext;
 use crate::leaves::cycle_hold::{StrategyHold, apply_stance_walk_hold};
 use crate::leaves::fail;
-use crate::leaves::probe_preload::{preload_wait_s, request_preload};
+use crate::leaves::probe_preload::{preload_note, preload_wait_s, request_preload};
 use crate::leaves::strategy_cycle::{
     CyclePlan, CycleRefused, CycleWalking, Part, StanceWalkDue, begin_cycle, believed_after_cycle,
     believed_after_error, operational_direction, stance_walk_due, wrap_angle,
@@ -219,11 +219,7 @@ impl ExecuteStrategy {
                 plan.end_time_s() - t0,
                 if estimator { "on" } else { "off" },
                 [dir.x, dir.y, dir.z],
-                if preload_n > 0.0 {
-                    format!(", target force preloaded to {preload_n:.1} N per hand first")
-                } else {
-                    String::new()
-                }
+                preload_note(preload_n)
             ),
         );
         self.run = Some(Run {

@@ -96,3 +96,12 @@ pub fn request_preload(
     }
     Ok(per_hand)
 }
+
+/// The strategy-start note's words for a preload of `per_hand_n` N per hand (none for 0).
+pub fn preload_note(per_hand_n: f64) -> String {
+    if per_hand_n > 0.0 {
+        format!(", target force preloaded to {per_hand_n:.1} N per hand first")
+    } else {
+        String::new()
+    }
+}

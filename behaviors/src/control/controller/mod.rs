@@ -98,8 +98,8 @@ pub struct ControllerConfig {
     /// The IK's feet where the base estimate puts them, not where the walk plan put them
     /// (`gait::feet_on_estimate`): a supporting foot's target is its anchor, whose yaw follows
     /// the IMU and the encoders, and each swing lands on the plan's footstep from where the
-    /// foot really lifted off. Off by default: it carries every random lift and push to its
-    /// goal but pivots fewer (README, Walking, "The feet on the estimate").
+    /// foot really lifted off. Off by default; a strategy's `feet:` sets it while it runs
+    /// (lift and push on, pivot off: README, Walking, "The feet on the estimate").
     pub feet_on_estimate: bool,
 }
 
